@@ -1,0 +1,1 @@
+"""kidl-train: scenarios, LLM teacher, voting, stability-constrained distillation, evaluation."""

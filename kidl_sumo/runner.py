@@ -1,0 +1,353 @@
+"""Run one SUMO scenario with its KIDL vehicles driven by their models, step by step.
+
+``run_scenario(RunConfig(...))`` is the library call behind ``kidl-sumo run``. Per step:
+
+1. vehicles that departed are checked: a vType with ``<param key="kidl.model">`` makes them
+   KIDL vehicles (speed mode 32, or 33 with ``failsafe="sumo-safe"``); others stay SUMO's;
+2. (speed, net gap, leader speed) of all KIDL vehicles are read in one pass;
+3. each model computes its vehicles' next speeds in one batched call; speeds are set;
+4. SUMO steps; collisions, failsafe interventions and FCD rows are collected.
+
+Outputs in ``out``: ``summary.json`` (also written when the run fails or is interrupted, with
+``status``), ``fcd.parquet`` (written in chunks as the run goes) and ``time_space.png``.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import math
+import os
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from .controller import Failsafe, compute_step, count_interventions
+from .errors import UserInputError
+from .model import CarFollowingModel, load_model
+from .scenario import KIDL_MODEL_PARAM, check_sumocfg, resolve_model_ref
+from .sumo import SumoSession
+
+log = logging.getLogger(__name__)
+
+STEP_LENGTH = 0.1
+"""Simulation step [s]; KIDL models were distilled for 0.1 s decisions."""
+FCD_COLUMNS = ("time", "id", "vtype", "lane", "pos", "x", "speed", "accel", "raw_accel", "gap",
+               "leader")
+"""Columns of fcd.parquet: time [s], lane position and route position x [m], speed [m/s],
+applied and raw model acceleration [m/s^2] (raw NaN for SUMO-driven vehicles), net gap [m]."""
+FCD_CHUNK_ROWS = 200_000
+"""Rows buffered before a chunk is appended to fcd.parquet."""
+
+
+@dataclass
+class RunConfig:
+    """One run. Paths may be relative to the current directory."""
+
+    sumocfg: Path
+    out: Path | None = None  # run directory; None: no files written
+    model: Path | None = None  # replaces the model of every KIDL vType
+    end: float | None = None  # [s]; None: the .sumocfg's end, else until no vehicle is left
+    seed: int = 42
+    failsafe: str = "none"
+    sumo_args: list[str] = field(default_factory=list)
+    progress: bool = False
+    write_fcd: bool = True
+    fcd_period: float = STEP_LENGTH  # [s]
+    plots: bool = True
+    step_length: float = STEP_LENGTH  # [s]
+
+
+@dataclass
+class _Group:
+    """KIDL vehicles sharing one model."""
+
+    model: CarFollowingModel
+    path: Path
+    vids: list[str] = field(default_factory=list)
+
+
+class _FcdWriter:
+    """Appends FCD rows to a Parquet file in chunks, so a crash keeps what was written."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self.tmp = path.with_name(path.name + ".partial")
+        self._buf: dict[str, list] = {c: [] for c in FCD_COLUMNS}
+        self._rows = 0
+        self._writer = None
+        self.rows_written = 0
+
+    def add(self, t: float, ids, vtype, lane, pos, x, speed, accel, raw, gap, leader) -> None:
+        n = len(ids)
+        b = self._buf
+        b["time"].append(np.full(n, t))
+        b["id"] += ids
+        b["vtype"] += vtype
+        b["lane"] += lane
+        b["pos"].append(pos)
+        b["x"].append(x)
+        b["speed"].append(speed)
+        b["accel"].append(accel)
+        b["raw_accel"].append(raw)
+        b["gap"].append(gap)
+        b["leader"] += leader
+        self._rows += n
+        if self._rows >= FCD_CHUNK_ROWS:
+            self.flush()
+
+    def flush(self) -> None:
+        if self._rows == 0:
+            return
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+        b = self._buf
+        cols = {c: (np.concatenate(b[c]) if isinstance(b[c][0], np.ndarray) else b[c])
+                for c in FCD_COLUMNS}
+        table = pa.table(cols)
+        if self._writer is None:
+            self._writer = pq.ParquetWriter(str(self.tmp), table.schema)
+        self._writer.write_table(table)
+        self.rows_written += self._rows
+        self._buf = {c: [] for c in FCD_COLUMNS}
+        self._rows = 0
+
+    def close(self) -> None:
+        self.flush()
+        if self._writer is not None:
+            self._writer.close()
+            os.replace(self.tmp, self.path)
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
+
+
+def _write_json_atomic(path: Path, data: dict[str, Any]) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(data, indent=2, default=str))
+    os.replace(tmp, path)
+
+
+class _Stats:
+    """Running statistics for the summary."""
+
+    def __init__(self) -> None:
+        self.speed_sum = 0.0
+        self.speed_sq = 0.0
+        self.speed_n = 0
+        self.min_gap = math.inf
+        self.min_speed = math.inf
+        self.collisions: list[dict[str, Any]] = []
+        self.clamped = 0
+        self.interventions = 0
+        self.teleports = 0
+        self.departed = 0
+        self.controlled: set[str] = set()
+        self.steps = 0
+
+    def add_speeds(self, v: np.ndarray) -> None:
+        if v.size:
+            self.speed_sum += float(v.sum())
+            self.speed_sq += float((v * v).sum())
+            self.speed_n += v.size
+            self.min_speed = min(self.min_speed, float(v.min()))
+
+    @property
+    def mean_speed(self) -> float:
+        return self.speed_sum / self.speed_n if self.speed_n else float("nan")
+
+    @property
+    def speed_std(self) -> float:
+        if not self.speed_n:
+            return float("nan")
+        m = self.mean_speed
+        return math.sqrt(max(self.speed_sq / self.speed_n - m * m, 0.0))
+
+
+def _load_groups(sim: SumoSession, cfg: RunConfig) -> dict[str, _Group]:
+    """Map KIDL vType id -> group, loading each model file once (contract checked)."""
+    groups_by_path: dict[Path, _Group] = {}
+    by_type: dict[str, _Group] = {}
+    override = None
+    if cfg.model is not None:
+        override = Path(cfg.model).resolve()
+        if not override.is_file():
+            raise UserInputError(cfg.model, "model file not found")
+    for type_id in sim.type_ids():
+        ref = sim.type_param(type_id, KIDL_MODEL_PARAM)
+        if not ref:
+            continue
+        path = override or resolve_model_ref(ref, Path(cfg.sumocfg).resolve().parent,
+                                             f"{cfg.sumocfg} (vType {type_id})")
+        if path not in groups_by_path:
+            groups_by_path[path] = _Group(model=load_model(path), path=path)
+        by_type[type_id] = groups_by_path[path]
+    return by_type
+
+
+def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
+                 ) -> dict[str, Any]:
+    """Run the scenario; return the summary (also written to ``cfg.out/summary.json``)."""
+    failsafe = Failsafe.parse(cfg.failsafe)
+    files = check_sumocfg(cfg.sumocfg)
+    out = Path(cfg.out) if cfg.out is not None else None
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+    started = time.perf_counter()
+    stats = _Stats()
+    summary: dict[str, Any] = {"scenario": str(cfg.sumocfg), "seed": cfg.seed,
+                               "failsafe": failsafe.value, "status": "starting"}
+    fcd = _FcdWriter(out / "fcd.parquet") if (out is not None and cfg.write_fcd) else None
+    sim = SumoSession(cfg.sumocfg, step_length=cfg.step_length, seed=cfg.seed, end=cfg.end,
+                      extra_args=cfg.sumo_args)
+    bar = None
+    try:
+        by_type = _load_groups(sim, cfg)
+        groups = list({id(g): g for g in by_type.values()}.values())
+        summary["model"] = ", ".join(sorted({str(g.path) for g in groups})) or None
+        summary["models"] = {t: {"path": str(g.path), "name": g.model.name,
+                                 "sha256": _sha256(g.path)} for t, g in by_type.items()}
+        end = cfg.end if cfg.end is not None else files.end
+        dt = sim.dt
+        fcd_every = max(1, int(round(cfg.fcd_period / dt)))
+        if cfg.progress:
+            from tqdm import tqdm
+            bar = tqdm(total=end, unit="sim s", desc=Path(cfg.sumocfg).name,
+                       bar_format="{l_bar}{bar}| {n:.0f}/{total_fmt} s [{elapsed}<{remaining}]")
+        bounds: dict[str, tuple[float, float, float, float]] = {}
+        route_info: dict[str, tuple[float, bool]] = {}
+        x_offset: dict[str, float] = {}
+        raw_by_vid: dict[str, float] = {}
+        summary["status"] = "running"
+        while True:
+            if end is not None and sim.time >= end - 1e-9:
+                break
+            if stats.steps > 0 and not sim.expects_more():
+                break
+            # --- control: read, predict, command -------------------------------------
+            commanded: list[tuple[list[str], np.ndarray]] = []
+            for g in groups:
+                if not g.vids:
+                    continue
+                b = np.array([bounds[v] for v in g.vids])
+                st = sim.read_leader_states(g.vids, b[:, 2])
+                cmd = compute_step(g.model, st.speed, st.gap, st.leader_speed,
+                                   accel_max=b[:, 0], decel_max=b[:, 1], max_speed=b[:, 3],
+                                   dt=dt)
+                sim.set_speeds(g.vids, cmd.v_next)
+                stats.clamped += cmd.clamped
+                gaps = st.gap[~np.isnan(st.gap)]
+                if gaps.size:
+                    stats.min_gap = min(stats.min_gap, float(gaps.min()))
+                if fcd is not None:
+                    raw_by_vid.update(zip(g.vids, cmd.raw_accel.tolist()))
+                commanded.append((list(g.vids), cmd.v_next))
+            sim.step()
+            stats.steps += 1
+            # --- bookkeeping ------------------------------------------------------------
+            for vid in sim.arrived():
+                sim.forget(vid)
+                for g in groups:
+                    if vid in bounds and vid in g.vids:
+                        g.vids.remove(vid)
+                bounds.pop(vid, None)
+                x_offset.pop(vid, None)
+                raw_by_vid.pop(vid, None)
+            if failsafe is Failsafe.SUMO_SAFE:
+                for vids, v_cmd in commanded:
+                    keep = [i for i, v in enumerate(vids) if v in bounds]
+                    if keep:
+                        actual = sim.speeds([vids[i] for i in keep])
+                        stats.interventions += count_interventions(v_cmd[keep], actual)
+            for vid in sim.departed():
+                stats.departed += 1
+                type_id = sim.type_of(vid)
+                if fcd is not None:
+                    rid = sim.route_id(vid)
+                    if rid not in route_info:
+                        route_info[rid] = sim.route_length(vid)
+                    x_offset[vid] = sim.route_position(vid)
+                g = by_type.get(type_id)
+                if g is None:
+                    continue
+                tb = sim.type_bounds(type_id)
+                bounds[vid] = (tb.accel, tb.decel, tb.min_gap, tb.max_speed)
+                sim.take_control(vid, sumo_safe=failsafe is Failsafe.SUMO_SAFE)
+                g.vids.append(vid)
+                stats.controlled.add(vid)
+            for collider, victim, kind in sim.collisions():
+                stats.collisions.append({"time": sim.time, "collider": collider,
+                                         "victim": victim, "type": kind})
+            stats.teleports += sim.teleports()
+            if fcd is not None and stats.steps % fcd_every == 0:
+                rows = sim.read_fcd()
+                stats.add_speeds(rows.speed)
+                x = np.array([x_offset.get(v, 0.0) for v in rows.ids]) + rows.odometer
+                raw = np.array([raw_by_vid.get(v, np.nan) for v in rows.ids])
+                fcd.add(sim.time, rows.ids, rows.vtype, rows.lane, rows.pos, x, rows.speed,
+                        rows.accel, raw, rows.gap, rows.leader)
+            elif fcd is None:
+                for vids, _ in commanded:
+                    live = [v for v in vids if v in bounds]
+                    stats.add_speeds(sim.speeds(live))
+            if bar is not None:
+                if stats.steps % 50 == 0:
+                    bar.n = sim.time
+                    bar.refresh()
+            if on_step is not None:
+                on_step(sim.time)
+        summary["status"] = "completed"
+    except KeyboardInterrupt:
+        summary["status"] = "interrupted"
+        raise
+    except Exception as exc:
+        summary["status"] = "failed"
+        summary["error"] = str(exc)
+        raise
+    finally:
+        sim_time = sim.time if sim._open else None
+        sim.close()
+        if bar is not None:
+            bar.close()
+        if fcd is not None:
+            fcd.close()
+        wall = time.perf_counter() - started
+        summary.update({
+            "steps": stats.steps,
+            "step_length": cfg.step_length,
+            "sim_seconds": round(stats.steps * cfg.step_length, 6) if sim_time is None
+            else round(sim_time, 6),
+            "wall_seconds": round(wall, 3),
+            "vehicles_total": stats.departed,
+            "vehicles_controlled": len(stats.controlled),
+            "collisions": len(stats.collisions),
+            "collision_events": stats.collisions[:100],
+            "teleports": stats.teleports,
+            "mean_speed": stats.mean_speed,
+            "speed_std": stats.speed_std,
+            "min_speed": stats.min_speed if stats.speed_n else None,
+            "negative_speeds": bool(stats.speed_n and stats.min_speed < 0),
+            "min_gap": stats.min_gap if math.isfinite(stats.min_gap) else None,
+            "clamped_inputs": stats.clamped,
+            "failsafe_interventions": stats.interventions,
+            "fcd_rows": fcd.rows_written if fcd is not None else 0,
+            "sumo_args": sim.args,
+            "config": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items()},
+        })
+        if out is not None:
+            loops = {rid: {"length": L, "loops": lp} for rid, (L, lp) in route_info.items()}
+            summary["routes"] = loops
+            _write_json_atomic(out / "summary.json", summary)
+    if out is not None and fcd is not None and cfg.plots and fcd.rows_written:
+        from .plots import time_space_diagram
+        loop_lengths = [r["length"] for r in summary["routes"].values() if r["loops"]]
+        png = time_space_diagram(out / "fcd.parquet", out / "time_space.png",
+                                 wrap_length=max(loop_lengths) if loop_lengths else None,
+                                 title=Path(cfg.sumocfg).stem)
+        summary["time_space_png"] = str(png)
+        _write_json_atomic(out / "summary.json", summary)
+    return summary

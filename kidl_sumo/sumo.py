@@ -1,0 +1,322 @@
+"""The libsumo adapter: the only module of the project that calls libsumo.
+
+Side effects, all undone by :meth:`SumoSession.close`:
+
+* starts one SUMO simulation in this process (libsumo: one per process);
+* sets the speed mode of the vehicles handed to :meth:`SumoSession.take_control`;
+* writes SUMO's error log to a temporary file, read back into error messages.
+
+SUMO is found through the ``eclipse-sumo`` wheel (``import sumo`` sets SUMO_HOME), so no
+environment variable is needed.
+"""
+from __future__ import annotations
+
+import logging
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+
+from .errors import SumoError
+
+log = logging.getLogger(__name__)
+
+SPEED_MODE_MODEL_ONLY = 32
+"""Speed mode: SUMO applies the commanded speed unchanged (no safe-speed, accel, decel checks)."""
+SPEED_MODE_SUMO_SAFE = 33
+"""Speed mode: as 32, but SUMO may lower the speed to its own safe speed (bit 0)."""
+SPEED_MODE_SUMO_DEFAULT = 31
+"""SUMO's default speed mode (restored when control is released)."""
+LEADER_LOOKAHEAD = 1000.0
+"""How far ahead a leader is searched [m]."""
+
+
+def _import_libsumo():
+    try:
+        import sumo  # noqa: F401  (sets SUMO_HOME for the wheel's binaries and data)
+    except ImportError:
+        pass
+    if "SUMO_HOME" not in os.environ:
+        try:
+            import sumo as _sumo
+            os.environ["SUMO_HOME"] = _sumo.SUMO_HOME
+        except (ImportError, AttributeError):
+            pass
+    import libsumo
+    return libsumo
+
+
+@dataclass(frozen=True)
+class TypeBounds:
+    """Limits of a vType used by the controller."""
+
+    accel: float  # maximum acceleration [m/s^2]
+    decel: float  # comfortable deceleration, positive [m/s^2]
+    min_gap: float  # standstill gap [m]
+    max_speed: float  # vehicle's maximum speed [m/s]
+    length: float  # [m]
+
+
+@dataclass
+class LeaderState:
+    """What the model needs for a batch of vehicles, read in one pass."""
+
+    speed: np.ndarray  # follower speed [m/s]
+    gap: np.ndarray  # net gap bumper to bumper [m] (SUMO's leader distance + minGap); nan if none
+    leader_speed: np.ndarray  # [m/s]; nan if no leader
+    leader_id: list[str]
+
+    @property
+    def has_leader(self) -> np.ndarray:
+        return ~np.isnan(self.gap)
+
+
+@dataclass
+class FcdRows:
+    """One FCD sample of all vehicles in the network."""
+
+    ids: list[str]
+    vtype: list[str]
+    lane: list[str]
+    pos: np.ndarray  # lane position [m]
+    odometer: np.ndarray  # distance driven since departure [m]
+    speed: np.ndarray  # [m/s]
+    accel: np.ndarray  # [m/s^2]
+    gap: np.ndarray  # [m]
+    leader: list[str]
+
+
+class SumoSession:
+    """One running SUMO simulation driven through libsumo."""
+
+    def __init__(self, sumocfg: str | Path, *, step_length: float = 0.1, seed: int = 42,
+                 end: float | None = None, extra_args: Sequence[str] = (),
+                 collision_action: str = "warn") -> None:
+        self.libsumo = _import_libsumo()
+        self.sumocfg = Path(sumocfg)
+        self._errlog = tempfile.NamedTemporaryFile(prefix="kidl-sumo-", suffix=".log",
+                                                   delete=False)
+        self._errlog.close()
+        args = ["sumo", "-c", str(self.sumocfg),
+                "--step-length", f"{step_length:g}",
+                "--step-method.ballistic", "true",
+                "--collision.action", collision_action,
+                "--seed", str(seed),
+                "--no-step-log", "true",
+                "--duration-log.disable", "true",
+                "--error-log", self._errlog.name]
+        if end is not None:
+            args += ["--end", f"{end:g}"]
+        args += list(extra_args)
+        self.args = args
+        self._open = False
+        self._controlled: set[str] = set()
+        self._type_cache: dict[str, TypeBounds] = {}
+        try:
+            self.libsumo.start(args)
+        except Exception as exc:  # libsumo raises TraCIException / FatalTraCIError
+            text = self._sumo_error_text() or str(exc)
+            self._cleanup_log()
+            raise SumoError(self.sumocfg, f"SUMO failed to load the scenario: {text}") from exc
+        self._open = True
+        self.dt = float(self.libsumo.simulation.getDeltaT())  # [s]
+
+    # -- lifecycle ---------------------------------------------------------------------------
+    def _sumo_error_text(self) -> str:
+        try:
+            lines = Path(self._errlog.name).read_text(errors="replace").strip().splitlines()
+        except OSError:
+            return ""
+        lines = [ln.strip() for ln in lines if ln.strip()]
+        errors = [ln for ln in lines if ln.startswith("Error")] or lines
+        return " | ".join(errors[:5])
+
+    def _cleanup_log(self) -> None:
+        try:
+            os.unlink(self._errlog.name)
+        except OSError:
+            pass
+
+    def close(self) -> None:
+        """Close SUMO (safe to call twice, and from error handlers)."""
+        if self._open:
+            self._open = False
+            try:
+                self.libsumo.close()
+            except Exception as exc:  # closing a crashed simulation may raise; report, go on
+                log.warning("closing SUMO raised: %s", exc)
+        self._cleanup_log()
+
+    def __enter__(self) -> "SumoSession":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # -- time ----------------------------------------------------------------------------------
+    @property
+    def time(self) -> float:
+        return float(self.libsumo.simulation.getTime())  # [s]
+
+    def step(self) -> None:
+        try:
+            self.libsumo.simulationStep()
+        except Exception as exc:
+            raise SumoError(self.sumocfg, f"SUMO stopped at t={self.time:.1f} s: "
+                                          f"{self._sumo_error_text() or exc}") from exc
+
+    def expects_more(self) -> bool:
+        """True while vehicles are running or still to be inserted."""
+        return self.libsumo.simulation.getMinExpectedNumber() > 0
+
+    def end_time(self) -> float:
+        return float(self.libsumo.simulation.getEndTime())
+
+    # -- vehicles ------------------------------------------------------------------------------
+    def departed(self) -> tuple[str, ...]:
+        return self.libsumo.simulation.getDepartedIDList()
+
+    def arrived(self) -> tuple[str, ...]:
+        return self.libsumo.simulation.getArrivedIDList()
+
+    def vehicle_ids(self) -> tuple[str, ...]:
+        return self.libsumo.vehicle.getIDList()
+
+    def type_of(self, vid: str) -> str:
+        return self.libsumo.vehicle.getTypeID(vid)
+
+    def type_param(self, type_id: str, key: str) -> str:
+        """A ``<param>`` of a vType; empty string when absent."""
+        return self.libsumo.vehicletype.getParameter(type_id, key)
+
+    def type_bounds(self, type_id: str) -> TypeBounds:
+        tb = self._type_cache.get(type_id)
+        if tb is None:
+            vt = self.libsumo.vehicletype
+            tb = TypeBounds(accel=vt.getAccel(type_id), decel=vt.getDecel(type_id),
+                            min_gap=vt.getMinGap(type_id), max_speed=vt.getMaxSpeed(type_id),
+                            length=vt.getLength(type_id))
+            self._type_cache[type_id] = tb
+        return tb
+
+    def take_control(self, vid: str, *, sumo_safe: bool = False) -> None:
+        """Hand a vehicle's speed to the caller (speed mode 32, or 33 with SUMO's safe speed)."""
+        self.libsumo.vehicle.setSpeedMode(vid, SPEED_MODE_SUMO_SAFE if sumo_safe
+                                          else SPEED_MODE_MODEL_ONLY)
+        self._controlled.add(vid)
+
+    def release(self, vid: str) -> None:
+        """Give a vehicle back to SUMO's own model (as Flow's controllers returning None)."""
+        if vid in self._controlled:
+            self._controlled.discard(vid)
+            self.libsumo.vehicle.setSpeed(vid, -1)
+            self.libsumo.vehicle.setSpeedMode(vid, SPEED_MODE_SUMO_DEFAULT)
+
+    def forget(self, vid: str) -> None:
+        """Drop a vehicle that left the network."""
+        self._controlled.discard(vid)
+
+    def read_leader_states(self, vids: Sequence[str], min_gaps: np.ndarray) -> LeaderState:
+        """Speed, net gap (SUMO's leader distance + minGap) and leader speed, one pass."""
+        veh = self.libsumo.vehicle
+        n = len(vids)
+        speed = np.empty(n)
+        gap = np.full(n, np.nan)
+        vl = np.full(n, np.nan)
+        lid: list[str] = [""] * n
+        get_speed, get_leader = veh.getSpeed, veh.getLeader
+        for i, vid in enumerate(vids):
+            speed[i] = get_speed(vid)
+            leader = get_leader(vid, LEADER_LOOKAHEAD)
+            if leader and leader[0]:
+                lid[i] = leader[0]
+                gap[i] = leader[1] + min_gaps[i]
+                vl[i] = get_speed(leader[0])
+        return LeaderState(speed=speed, gap=gap, leader_speed=vl, leader_id=lid)
+
+    def set_speeds(self, vids: Sequence[str], speeds: np.ndarray) -> None:
+        set_speed = self.libsumo.vehicle.setSpeed
+        for vid, v in zip(vids, speeds.tolist()):
+            set_speed(vid, v)
+
+    def speeds(self, vids: Sequence[str]) -> np.ndarray:
+        get_speed = self.libsumo.vehicle.getSpeed
+        return np.fromiter((get_speed(v) for v in vids), dtype=float, count=len(vids))
+
+    def read_fcd(self) -> FcdRows:
+        """Position, speed, acceleration and leader of every vehicle in the network."""
+        veh = self.libsumo.vehicle
+        ids = list(veh.getIDList())
+        n = len(ids)
+        pos, odo, spd, acc, gap = (np.empty(n) for _ in range(5))
+        vtype, lane, leader = [""] * n, [""] * n, [""] * n
+        for i, vid in enumerate(ids):
+            vtype[i] = veh.getTypeID(vid)
+            lane[i] = veh.getLaneID(vid)
+            pos[i] = veh.getLanePosition(vid)
+            odo[i] = veh.getDistance(vid)
+            spd[i] = veh.getSpeed(vid)
+            acc[i] = veh.getAcceleration(vid)
+            ld = veh.getLeader(vid, LEADER_LOOKAHEAD)
+            if ld and ld[0]:
+                leader[i] = ld[0]
+                gap[i] = ld[1] + veh.getMinGap(vid)
+            else:
+                gap[i] = np.nan
+        return FcdRows(ids, vtype, lane, pos, odo, spd, acc, gap, leader)
+
+    def collisions(self) -> list[tuple[str, str, str]]:
+        """(collider, victim, type) of collisions in the last step."""
+        return [(c.collider, c.victim, c.type) for c in self.libsumo.simulation.getCollisions()]
+
+    def teleports(self) -> int:
+        return int(self.libsumo.simulation.getStartingTeleportNumber())
+
+    def route_length(self, vid: str) -> tuple[float, bool]:
+        """(length of the vehicle's route up to its first repeat [m], whether it loops)."""
+        edges = list(self.libsumo.vehicle.getRoute(vid))
+        seen: list[str] = []
+        for e in edges:
+            if e in seen:
+                break
+            seen.append(e)
+        loops = len(seen) < len(edges)
+        road = self.libsumo.simulation.getDistanceRoad
+        first = seen[0]
+        length = 0.0
+        if len(seen) > 1:
+            last = seen[-1]
+            last_len = self.libsumo.lane.getLength(f"{last}_0")
+            length = road(first, 0.0, last, last_len, True)
+            if loops:
+                length += road(last, last_len, first, 0.0, True)
+        else:
+            length = self.libsumo.lane.getLength(f"{first}_0")
+        return float(length), loops
+
+    def type_ids(self) -> tuple[str, ...]:
+        """All vTypes loaded (vTypeDistribution members included)."""
+        return self.libsumo.vehicletype.getIDList()
+
+    def route_position(self, vid: str) -> float:
+        """Distance from the start of the vehicle's route to its front bumper [m]."""
+        veh = self.libsumo.vehicle
+        route = veh.getRoute(vid)
+        road, pos = veh.getRoadID(vid), veh.getLanePosition(vid)
+        if not route or road == route[0]:
+            return float(pos)
+        return float(self.libsumo.simulation.getDistanceRoad(route[0], 0.0, road, pos, True))
+
+    def route_id(self, vid: str) -> str:
+        return self.libsumo.vehicle.getRouteID(vid)
+
+    @staticmethod
+    def version() -> str:
+        lib = _import_libsumo()
+        try:
+            return str(lib.simulation.getVersion()[1])
+        except Exception:  # getVersion needs a running simulation in some builds
+            return "unknown"

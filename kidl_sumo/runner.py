@@ -59,6 +59,9 @@ class RunConfig:
     fcd_period: float = STEP_LENGTH  # [s]
     plots: bool = True
     step_length: float = STEP_LENGTH  # [s]
+    scripted: dict[str, Callable[[float], float]] = field(default_factory=dict)
+    """Vehicles driven by a speed profile: id -> speed [m/s] at time t [s] (e.g. a platoon
+    leader's disturbance); they are commanded like KIDL vehicles (speed mode 32)."""
 
 
 @dataclass
@@ -222,6 +225,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
         route_info: dict[str, tuple[float, bool]] = {}
         x_offset: dict[str, float] = {}
         raw_by_vid: dict[str, float] = {}
+        scripted_live: list[str] = []
         summary["status"] = "running"
         while True:
             if end is not None and sim.time >= end - 1e-9:
@@ -246,6 +250,10 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                 if fcd is not None:
                     raw_by_vid.update(zip(g.vids, cmd.raw_accel.tolist()))
                 commanded.append((list(g.vids), cmd.v_next))
+            if scripted_live:
+                t_next = sim.time + dt
+                sim.set_speeds(scripted_live, np.array([max(0.0, cfg.scripted[v](t_next))
+                                                        for v in scripted_live]))
             sim.step()
             stats.steps += 1
             # --- bookkeeping ------------------------------------------------------------
@@ -255,6 +263,8 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                     if vid in bounds and vid in g.vids:
                         g.vids.remove(vid)
                 bounds.pop(vid, None)
+                if vid in scripted_live:
+                    scripted_live.remove(vid)
                 x_offset.pop(vid, None)
                 raw_by_vid.pop(vid, None)
             if failsafe is Failsafe.SUMO_SAFE:
@@ -271,6 +281,10 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                     if rid not in route_info:
                         route_info[rid] = sim.route_length(vid)
                     x_offset[vid] = sim.route_position(vid)
+                if vid in cfg.scripted:
+                    sim.take_control(vid)
+                    scripted_live.append(vid)
+                    continue
                 g = by_type.get(type_id)
                 if g is None:
                     continue
@@ -336,7 +350,9 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
             "failsafe_interventions": stats.interventions,
             "fcd_rows": fcd.rows_written if fcd is not None else 0,
             "sumo_args": sim.args,
-            "config": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items()},
+            "config": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items()
+                       if k != "scripted"},
+            "scripted_vehicles": sorted(cfg.scripted),
         })
         if out is not None:
             loops = {rid: {"length": L, "loops": lp} for rid, (L, lp) in route_info.items()}

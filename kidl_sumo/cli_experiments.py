@@ -1,0 +1,68 @@
+"""``kidl-sumo platoon`` and ``kidl-sumo ring``: the paper's stability experiments in SUMO."""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from .errors import UserInputError
+from .scenario import default_model_path
+from .stringtest import STRING_TOLERANCE
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("platoon", help="100-vehicle platoon disturbance test (string stability)")
+    p.add_argument("--model", type=Path, default=None, help="model file (default: models/kidl.pt)")
+    p.add_argument("--speed", type=float, nargs="+", required=True, metavar="V_E",
+                   help="equilibrium speed(s) [m/s]")
+    p.add_argument("--vehicles", type=int, default=100)
+    p.add_argument("--duration", type=float, default=100.0, help="[s]")
+    p.add_argument("--tolerance", type=float, default=STRING_TOLERANCE,
+                   help=f"growth of ||u_i||_inf still called stable [m/s] "
+                        f"(default {STRING_TOLERANCE})")
+    p.add_argument("--out", type=Path, default=None, help="default runs/platoon_<model>")
+    p.set_defaults(func=_platoon)
+
+    r = sub.add_parser("ring", help="Sugiyama ring: waves and stop-and-go from a small nudge")
+    r.add_argument("--model", type=Path, default=None)
+    r.add_argument("--vehicles", type=int, default=22)
+    r.add_argument("--length", type=int, default=230, help="ring length [m]: 230 or 1000")
+    r.add_argument("--duration", type=float, default=300.0, help="[s]")
+    r.add_argument("--perturbation", type=float, default=1.0,
+                   help="first vehicle's initial offset [m]")
+    r.add_argument("--out", type=Path, default=None)
+    r.set_defaults(func=_ring)
+
+
+def _platoon(args: argparse.Namespace) -> int:
+    from .experiments import PlatoonConfig, run_platoon
+    if args.vehicles < 2:
+        raise UserInputError(None, "--vehicles must be at least 2")
+    model = args.model or default_model_path()
+    out = args.out or Path("runs") / f"platoon_{model.stem}"
+    rows = run_platoon(PlatoonConfig(model=model, speeds=args.speed, out=out,
+                                     vehicles=args.vehicles, duration=args.duration,
+                                     tolerance=args.tolerance))
+    print(f"{'v_e':>6} {'s_e':>8} {'verdict':>16} {'max growth':>11} {'margin':>9} agrees")
+    for r in rows:
+        growth = r.get("max_difference")
+        print(f"{r['v_e']:6.1f} {r['s_e']:8.2f} {r['verdict']:>16} "
+              f"{growth if growth is None else format(growth, '+.2e'):>11} "
+              f"{r['margin']:+9.4f} {r['agrees']}")
+    for r in rows:
+        if r.get("agrees") is False:
+            print(f"DISAGREEMENT at v_e = {r['v_e']:g} m/s: {r['note']}")
+    print(f"outputs: {out}/results.csv, {out}/verdicts.png, {out}/v*/platoon.png")
+    return 0
+
+
+def _ring(args: argparse.Namespace) -> int:
+    from .experiments import RingConfig, run_ring
+    model = args.model or default_model_path()
+    out = args.out or Path("runs") / f"ring_{model.stem}"
+    result = run_ring(RingConfig(model=model, out=out, vehicles=args.vehicles,
+                                 length=args.length, duration=args.duration,
+                                 perturbation=args.perturbation))
+    print(json.dumps(result, indent=2))
+    print(f"outputs: {out}/ring_result.json, {out}/speed_std.png, {out}/time_space.png")
+    return 0

@@ -39,6 +39,9 @@ FCD_COLUMNS = ("time", "id", "vtype", "lane", "pos", "x", "speed", "accel", "raw
                "leader")
 """Columns of fcd.parquet: time [s], lane position and route position x [m], speed [m/s],
 applied and raw model acceleration [m/s^2] (raw NaN for SUMO-driven vehicles), net gap [m]."""
+SPEED_RESYNC_STEPS = 100
+"""Every this many steps the commanded speeds are checked against SUMO's (summary:
+``speed_cache_mismatches``, 0 when SUMO applied every command unchanged)."""
 FCD_CHUNK_ROWS = 200_000
 """Rows buffered before a chunk is appended to fcd.parquet."""
 
@@ -71,6 +74,24 @@ class _Group:
     model: CarFollowingModel
     path: Path
     vids: list[str] = field(default_factory=list)
+    bounds: list[tuple[float, float, float, float]] = field(default_factory=list)
+    _array: np.ndarray | None = None
+
+    def add(self, vid: str, bounds: tuple[float, float, float, float]) -> None:
+        self.vids.append(vid)
+        self.bounds.append(bounds)
+        self._array = None
+
+    def remove(self, vid: str) -> None:
+        i = self.vids.index(vid)
+        del self.vids[i], self.bounds[i]
+        self._array = None
+
+    def bounds_array(self) -> np.ndarray:
+        """[n, 4]: accel [m/s^2], decel [m/s^2], minGap [m], maxSpeed [m/s] per vehicle."""
+        if self._array is None:
+            self._array = np.array(self.bounds, dtype=float).reshape(-1, 4)
+        return self._array
 
 
 class _FcdWriter:
@@ -148,6 +169,7 @@ class _Stats:
         self.clamped = 0
         self.interventions = 0
         self.teleports = 0
+        self.speed_resyncs = 0
         self.departed = 0
         self.controlled: set[str] = set()
         self.steps = 0
@@ -204,6 +226,9 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
     stats = _Stats()
     summary: dict[str, Any] = {"scenario": str(cfg.sumocfg), "seed": cfg.seed,
                                "failsafe": failsafe.value, "status": "starting"}
+    if cfg.model is not None:
+        load_model(cfg.model)  # refuse a bad --model before SUMO starts
+    route_info: dict[str, tuple[float, bool]] = {}
     fcd = _FcdWriter(out / "fcd.parquet") if (out is not None and cfg.write_fcd) else None
     sim = SumoSession(cfg.sumocfg, step_length=cfg.step_length, seed=cfg.seed, end=cfg.end,
                       extra_args=cfg.sumo_args)
@@ -222,7 +247,6 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
             bar = tqdm(total=end, unit="sim s", desc=Path(cfg.sumocfg).name,
                        bar_format="{l_bar}{bar}| {n:.0f}/{total_fmt} s [{elapsed}<{remaining}]")
         bounds: dict[str, tuple[float, float, float, float]] = {}
-        route_info: dict[str, tuple[float, bool]] = {}
         x_offset: dict[str, float] = {}
         raw_by_vid: dict[str, float] = {}
         scripted_live: list[str] = []
@@ -237,7 +261,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
             for g in groups:
                 if not g.vids:
                     continue
-                b = np.array([bounds[v] for v in g.vids])
+                b = g.bounds_array()
                 st = sim.read_leader_states(g.vids, b[:, 2])
                 cmd = compute_step(g.model, st.speed, st.gap, st.leader_speed,
                                    accel_max=b[:, 0], decel_max=b[:, 1], max_speed=b[:, 3],
@@ -261,7 +285,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                 sim.forget(vid)
                 for g in groups:
                     if vid in bounds and vid in g.vids:
-                        g.vids.remove(vid)
+                        g.remove(vid)
                 bounds.pop(vid, None)
                 if vid in scripted_live:
                     scripted_live.remove(vid)
@@ -291,12 +315,15 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                 tb = sim.type_bounds(type_id)
                 bounds[vid] = (tb.accel, tb.decel, tb.min_gap, tb.max_speed)
                 sim.take_control(vid, sumo_safe=failsafe is Failsafe.SUMO_SAFE)
-                g.vids.append(vid)
+                g.add(vid, bounds[vid])
                 stats.controlled.add(vid)
             for collider, victim, kind in sim.collisions():
                 stats.collisions.append({"time": sim.time, "collider": collider,
                                          "victim": victim, "type": kind})
             stats.teleports += sim.teleports()
+            sim.invalidate_speeds(sim.teleported())
+            if stats.steps % SPEED_RESYNC_STEPS == 0:
+                stats.speed_resyncs += sim.resync_speeds()
             if fcd is not None and stats.steps % fcd_every == 0:
                 rows = sim.read_fcd()
                 stats.add_speeds(rows.speed)
@@ -305,9 +332,8 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                 fcd.add(sim.time, rows.ids, rows.vtype, rows.lane, rows.pos, x, rows.speed,
                         rows.accel, raw, rows.gap, rows.leader)
             elif fcd is None:
-                for vids, _ in commanded:
-                    live = [v for v in vids if v in bounds]
-                    stats.add_speeds(sim.speeds(live))
+                for _, v_cmd in commanded:
+                    stats.add_speeds(v_cmd)
             if bar is not None:
                 if stats.steps % 50 == 0:
                     bar.n = sim.time
@@ -341,6 +367,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
             "collisions": len(stats.collisions),
             "collision_events": stats.collisions[:100],
             "teleports": stats.teleports,
+            "speed_cache_mismatches": stats.speed_resyncs,
             "mean_speed": stats.mean_speed,
             "speed_std": stats.speed_std,
             "min_speed": stats.min_speed if stats.speed_n else None,

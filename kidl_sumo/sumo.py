@@ -115,6 +115,14 @@ class SumoSession:
         self._open = False
         self._controlled: set[str] = set()
         self._type_cache: dict[str, TypeBounds] = {}
+        self._known_speed: dict[str, float] = {}  # speeds commanded in mode 32 [m/s]
+        self._commanded: set[str] = set()  # vehicles that hold a commanded speed
+        self._cache_speeds = True
+        raw = getattr(self.libsumo, "_libsumo", None)
+        veh = self.libsumo.vehicle
+        self._raw_get_speed = getattr(raw, "vehicle_getSpeed", veh.getSpeed)
+        self._raw_get_leader = getattr(raw, "vehicle_getLeader", veh.getLeader)
+        self._raw_set_speed = getattr(raw, "vehicle_setSpeed", veh.setSpeed)
         try:
             self.libsumo.start(args)
         except Exception as exc:  # libsumo raises TraCIException / FatalTraCIError
@@ -203,47 +211,94 @@ class SumoSession:
         return tb
 
     def take_control(self, vid: str, *, sumo_safe: bool = False) -> None:
-        """Hand a vehicle's speed to the caller (speed mode 32, or 33 with SUMO's safe speed)."""
+        """Hand a vehicle's speed to the caller (speed mode 32, or 33 with SUMO's safe speed).
+
+        In mode 32 SUMO applies a commanded speed unchanged, so the adapter remembers what it
+        commanded and does not read it back every step (:meth:`resync_speeds` checks this).
+        In mode 33 SUMO may change it, so speeds are always read.
+        """
         self.libsumo.vehicle.setSpeedMode(vid, SPEED_MODE_SUMO_SAFE if sumo_safe
                                           else SPEED_MODE_MODEL_ONLY)
         self._controlled.add(vid)
+        self._cache_speeds = self._cache_speeds and not sumo_safe
 
     def release(self, vid: str) -> None:
         """Give a vehicle back to SUMO's own model (as Flow's controllers returning None)."""
         if vid in self._controlled:
             self._controlled.discard(vid)
+            self._known_speed.pop(vid, None)
+            self._commanded.discard(vid)
             self.libsumo.vehicle.setSpeed(vid, -1)
             self.libsumo.vehicle.setSpeedMode(vid, SPEED_MODE_SUMO_DEFAULT)
 
     def forget(self, vid: str) -> None:
         """Drop a vehicle that left the network."""
         self._controlled.discard(vid)
+        self._known_speed.pop(vid, None)
+        self._commanded.discard(vid)
 
-    def read_leader_states(self, vids: Sequence[str], min_gaps: np.ndarray) -> LeaderState:
-        """Speed, net gap (SUMO's leader distance + minGap) and leader speed, one pass."""
-        veh = self.libsumo.vehicle
-        n = len(vids)
-        speed = np.empty(n)
-        gap = np.full(n, np.nan)
-        vl = np.full(n, np.nan)
-        lid: list[str] = [""] * n
-        get_speed, get_leader = veh.getSpeed, veh.getLeader
-        for i, vid in enumerate(vids):
-            speed[i] = get_speed(vid)
-            leader = get_leader(vid, LEADER_LOOKAHEAD)
-            if leader and leader[0]:
-                lid[i] = leader[0]
-                gap[i] = leader[1] + min_gaps[i]
-                vl[i] = get_speed(leader[0])
-        return LeaderState(speed=speed, gap=gap, leader_speed=vl, leader_id=lid)
+    def invalidate_speeds(self, vids: Sequence[str]) -> None:
+        """Forget remembered speeds (teleported vehicles): they are read on the next pass."""
+        for vid in vids:
+            self._known_speed.pop(vid, None)
+            self._commanded.discard(vid)
+
+    def resync_speeds(self) -> int:
+        """Read every controlled vehicle's speed; return how many differed from the command."""
+        get_speed = self._raw_get_speed
+        mismatches = 0
+        for vid, v in list(self._known_speed.items()):
+            actual = get_speed(vid)
+            if abs(actual - v) > 1e-9:
+                mismatches += 1
+                self._known_speed[vid] = actual
+        return mismatches
+
+    def read_leader_states(self, vids: Sequence[str], min_gaps: np.ndarray,
+                           lookahead: float = LEADER_LOOKAHEAD) -> LeaderState:
+        """Speed, net gap (SUMO's leader distance + minGap) and leader speed, one pass.
+
+        Uses libsumo's raw bindings (the Python wrappers double the cost of each call).
+        """
+        get_speed, get_leader = self._raw_get_speed, self._raw_get_leader
+        known = self._known_speed
+        speed_list = [known.get(vid) for vid in vids]
+        if None in speed_list:
+            speed_list = [get_speed(vid) if v is None else v
+                          for vid, v in zip(vids, speed_list)]
+        leaders = [get_leader(vid, lookahead) for vid in vids]
+        lid = [ld for ld, _ in leaders]
+        dist = np.fromiter((d for _, d in leaders), dtype=float, count=len(vids))
+        has = np.fromiter((bool(ld) for ld in lid), dtype=bool, count=len(vids))
+        nan = float("nan")
+        vl_list = [(known.get(ld) if ld else nan) for ld in lid]
+        if None in vl_list:
+            vl_list = [get_speed(ld) if w is None else w for ld, w in zip(lid, vl_list)]
+        gap = np.where(has, dist + min_gaps, np.nan)
+        return LeaderState(speed=np.array(speed_list, dtype=float), gap=gap,
+                           leader_speed=np.array(vl_list, dtype=float), leader_id=lid)
 
     def set_speeds(self, vids: Sequence[str], speeds: np.ndarray) -> None:
-        set_speed = self.libsumo.vehicle.setSpeed
-        for vid, v in zip(vids, speeds.tolist()):
-            set_speed(vid, v)
+        """Command speeds [m/s] for the next step.
+
+        A commanded speed persists in SUMO, so in mode 32 a vehicle whose command is unchanged
+        (a queue standing still, cruising at a capped speed) is not commanded again.
+        """
+        set_speed = self._raw_set_speed
+        values = speeds.tolist()
+        if not self._cache_speeds:
+            for vid, v in zip(vids, values):
+                set_speed(vid, v)
+            return
+        known = self._known_speed
+        for vid, v in zip(vids, values):
+            if known.get(vid) != v or vid not in self._commanded:
+                set_speed(vid, v)
+                self._commanded.add(vid)
+        known.update(zip(vids, values))
 
     def speeds(self, vids: Sequence[str]) -> np.ndarray:
-        get_speed = self.libsumo.vehicle.getSpeed
+        get_speed = self._raw_get_speed
         return np.fromiter((get_speed(v) for v in vids), dtype=float, count=len(vids))
 
     def read_fcd(self) -> FcdRows:
@@ -271,6 +326,11 @@ class SumoSession:
     def collisions(self) -> list[tuple[str, str, str]]:
         """(collider, victim, type) of collisions in the last step."""
         return [(c.collider, c.victim, c.type) for c in self.libsumo.simulation.getCollisions()]
+
+    def teleported(self) -> tuple[str, ...]:
+        """Vehicles that started or ended a teleport in the last step."""
+        sim = self.libsumo.simulation
+        return tuple(sim.getStartingTeleportIDList()) + tuple(sim.getEndingTeleportIDList())
 
     def teleports(self) -> int:
         return int(self.libsumo.simulation.getStartingTeleportNumber())

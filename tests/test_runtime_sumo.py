@@ -75,6 +75,7 @@ def test_summary_and_fcd_columns(tmp_path, ring_edges, idm_model_path):
     assert on_disk["seed"] == 7 and on_disk["vehicles_total"] == 22
     assert on_disk["collisions"] == 0 and on_disk["negative_speeds"] is False
     assert on_disk["min_gap"] > 0
+    assert on_disk["speed_cache_mismatches"] == 0  # SUMO applied every command unchanged
     fcd = pd.read_parquet(tmp_path / "o" / "fcd.parquet")
     assert tuple(fcd.columns) == FCD_COLUMNS
     assert (fcd["speed"] >= 0).all()

@@ -1,0 +1,119 @@
+"""Every bad input gets one clear line naming the file and the rule, exit code 2, no traceback."""
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import torch
+
+from conftest import write_ring_scenario
+from kidl_sumo.model import Domain, build_metadata
+
+pytestmark = pytest.mark.sumo
+
+
+def _cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "kidl_sumo.cli", *args], capture_output=True,
+                          text=True, cwd=cwd, timeout=120)
+
+
+def _assert_one_line_error(proc: subprocess.CompletedProcess, *needles: str) -> None:
+    assert proc.returncode == 2, proc.stderr
+    assert "Traceback" not in proc.stderr
+    lines = [ln for ln in proc.stderr.strip().splitlines() if ln.startswith("kidl-sumo")]
+    assert len(lines) == 1, proc.stderr
+    for needle in needles:
+        assert needle in lines[0], lines[0]
+
+
+class WrongShape(torch.nn.Module):
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return x[:, :2]
+
+
+class NaNOut(torch.nn.Module):
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return torch.where(x[:, 1] > 50.0, torch.full_like(x[:, 0], float("nan")), x[:, 0] * 0)
+
+
+def _save_raw(module: torch.nn.Module, path: Path, metadata: bool = True) -> Path:
+    extra = {"kidl.json": __import__("json").dumps(
+        build_metadata(name="bad", domain=Domain()))} if metadata else {}
+    torch.jit.save(torch.jit.script(module), str(path), _extra_files=extra)
+    return path
+
+
+@pytest.fixture
+def ring_cfg(tmp_path, ring_edges):
+    return write_ring_scenario(tmp_path / "s", ring_edges, n=4, kidl_every=1, model_ref="idm",
+                               end=2.0)
+
+
+def test_missing_sumocfg(tmp_path):
+    _assert_one_line_error(_cli("run", str(tmp_path / "nope.sumocfg")), "nope.sumocfg",
+                           "not found")
+
+
+def test_malformed_sumocfg(tmp_path):
+    bad = tmp_path / "bad.sumocfg"
+    bad.write_text("<configuration><input>")
+    _assert_one_line_error(_cli("run", str(bad)), "bad.sumocfg", "malformed")
+
+
+def test_missing_net_and_route_files(ring_cfg):
+    text = ring_cfg.read_text()
+    ring_cfg.write_text(text.replace("ring.rou.xml", "gone.rou.xml"))
+    _assert_one_line_error(_cli("run", str(ring_cfg)), "route file gone.rou.xml not found")
+    ring_cfg.write_text(text.replace("ring_230.net.xml", "gone.net.xml"))
+    _assert_one_line_error(_cli("run", str(ring_cfg)), "net file gone.net.xml not found")
+
+
+def test_sumo_error_text_is_shown(ring_cfg):
+    rou = ring_cfg.with_name("ring.rou.xml")
+    rou.write_text(rou.read_text().replace('edges="ring_230_0', 'edges="no_such_edge', 1))
+    proc = _cli("run", str(ring_cfg), "--out", str(ring_cfg.parent / "o"))
+    _assert_one_line_error(proc, "SUMO failed to load", "no_such_edge")
+
+
+def test_model_file_missing(ring_cfg, tmp_path):
+    _assert_one_line_error(_cli("run", str(ring_cfg), "--model", str(tmp_path / "x.pt")),
+                           "x.pt", "model file not found")
+
+
+def test_model_unreadable(ring_cfg, tmp_path):
+    junk = tmp_path / "junk.pt"
+    junk.write_bytes(b"not a torchscript archive at all")
+    _assert_one_line_error(_cli("run", str(ring_cfg), "--model", str(junk)), "junk.pt",
+                           "not a readable TorchScript file")
+
+
+def test_model_wrong_shape(ring_cfg, tmp_path):
+    path = _save_raw(WrongShape(), tmp_path / "shape.pt")
+    _assert_one_line_error(_cli("run", str(ring_cfg), "--model", str(path)), "shape.pt",
+                           "wrong output shape")
+
+
+def test_model_nan_output(ring_cfg, tmp_path):
+    path = _save_raw(NaNOut(), tmp_path / "nan.pt")
+    _assert_one_line_error(_cli("inspect", str(path)), "nan.pt", "non-finite output")
+
+
+def test_model_missing_metadata(ring_cfg, tmp_path):
+    path = _save_raw(NaNOut(), tmp_path / "nometa.pt", metadata=False)
+    _assert_one_line_error(_cli("run", str(ring_cfg), "--model", str(path)), "nometa.pt",
+                           "missing metadata")
+
+
+def test_vtype_names_missing_model(ring_cfg):
+    rou = ring_cfg.with_name("ring.rou.xml")
+    rou.write_text(rou.read_text().replace('value="idm"', 'value="models/ghost.pt"'))
+    _assert_one_line_error(_cli("run", str(ring_cfg), "--out", str(ring_cfg.parent / "o")),
+                           "vType kidl", "ghost.pt", "missing model")
+
+
+def test_inspect_prints_card(idm_model_path):
+    proc = _cli("inspect", str(idm_model_path))
+    assert proc.returncode == 0, proc.stderr
+    assert "model:        idm" in proc.stdout and "v0=30" in proc.stdout

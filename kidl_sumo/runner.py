@@ -3,7 +3,8 @@
 ``run_scenario(RunConfig(...))`` is the library call behind ``kidl-sumo run``. Per step:
 
 1. vehicles that departed are checked: a vType with ``<param key="kidl.model">`` makes them
-   KIDL vehicles (speed mode 32, or 33 with ``failsafe="sumo-safe"``); others stay SUMO's;
+   KIDL vehicles (speed mode 32, or 33 with the ``sumo-safe`` failsafe, chosen per run or per
+   vType with ``<param key="kidl.failsafe" value="sumo-safe"/>``); others stay SUMO's;
 2. (speed, net gap, leader speed) of all KIDL vehicles are read in one pass;
 3. each model computes its vehicles' next speeds in one batched call; speeds are set;
 4. SUMO steps; collisions, failsafe interventions and FCD rows are collected.
@@ -28,7 +29,7 @@ import numpy as np
 from .controller import Failsafe, compute_step, count_interventions
 from .errors import UserInputError
 from .model import CarFollowingModel, load_model
-from .scenario import KIDL_MODEL_PARAM, check_sumocfg, resolve_model_ref
+from .scenario import KIDL_FAILSAFE_PARAM, KIDL_MODEL_PARAM, check_sumocfg, resolve_model_ref
 from .sumo import SumoSession
 
 log = logging.getLogger(__name__)
@@ -55,7 +56,7 @@ class RunConfig:
     model: Path | None = None  # replaces the model of every KIDL vType
     end: float | None = None  # [s]; None: the .sumocfg's end, else until no vehicle is left
     seed: int = 42
-    failsafe: str = "none"
+    failsafe: str | None = None  # "none" | "sumo-safe"; None: each vType's kidl.failsafe
     sumo_args: list[str] = field(default_factory=list)
     progress: bool = False
     write_fcd: bool = True
@@ -166,10 +167,13 @@ class _Stats:
         self.min_gap = math.inf
         self.min_speed = math.inf
         self.collisions: list[dict[str, Any]] = []
+        self.colliding_pairs: set[tuple[str, str]] = set()
         self.clamped = 0
         self.interventions = 0
         self.teleports = 0
         self.speed_resyncs = 0
+        self.vehicle_steps = 0  # controlled vehicle-steps
+        self.safe_vehicle_steps = 0  # of which under the sumo-safe failsafe
         self.departed = 0
         self.controlled: set[str] = set()
         self.steps = 0
@@ -214,10 +218,18 @@ def _load_groups(sim: SumoSession, cfg: RunConfig) -> dict[str, _Group]:
     return by_type
 
 
+def _type_failsafe(sim: SumoSession, cfg: RunConfig, type_id: str) -> Failsafe:
+    value = sim.type_param(type_id, KIDL_FAILSAFE_PARAM) or Failsafe.NONE.value
+    try:
+        return Failsafe.parse(value)
+    except ValueError as exc:
+        raise UserInputError(cfg.sumocfg, f"vType {type_id}: {KIDL_FAILSAFE_PARAM}: {exc}")
+
+
 def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                  ) -> dict[str, Any]:
     """Run the scenario; return the summary (also written to ``cfg.out/summary.json``)."""
-    failsafe = Failsafe.parse(cfg.failsafe)
+    forced_failsafe = Failsafe.parse(cfg.failsafe) if cfg.failsafe is not None else None
     files = check_sumocfg(cfg.sumocfg)
     out = Path(cfg.out) if cfg.out is not None else None
     if out is not None:
@@ -225,7 +237,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
     started = time.perf_counter()
     stats = _Stats()
     summary: dict[str, Any] = {"scenario": str(cfg.sumocfg), "seed": cfg.seed,
-                               "failsafe": failsafe.value, "status": "starting"}
+                               "failsafe": cfg.failsafe or "per vType", "status": "starting"}
     if cfg.model is not None:
         load_model(cfg.model)  # refuse a bad --model before SUMO starts
     route_info: dict[str, tuple[float, bool]] = {}
@@ -235,6 +247,9 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
     bar = None
     try:
         by_type = _load_groups(sim, cfg)
+        failsafe_of = {t: forced_failsafe or _type_failsafe(sim, cfg, t) for t in by_type}
+        summary["failsafes"] = {t: f.value for t, f in failsafe_of.items()}
+        safe_vids: set[str] = set()
         groups = list({id(g): g for g in by_type.values()}.values())
         summary["model"] = ", ".join(sorted({str(g.path) for g in groups})) or None
         summary["models"] = {t: {"path": str(g.path), "name": g.model.name,
@@ -262,6 +277,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                 if not g.vids:
                     continue
                 b = g.bounds_array()
+                stats.vehicle_steps += len(g.vids)
                 st = sim.read_leader_states(g.vids, b[:, 2])
                 cmd = compute_step(g.model, st.speed, st.gap, st.leader_speed,
                                    accel_max=b[:, 0], decel_max=b[:, 1], max_speed=b[:, 3],
@@ -287,14 +303,16 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                     if vid in bounds and vid in g.vids:
                         g.remove(vid)
                 bounds.pop(vid, None)
+                safe_vids.discard(vid)
                 if vid in scripted_live:
                     scripted_live.remove(vid)
                 x_offset.pop(vid, None)
                 raw_by_vid.pop(vid, None)
-            if failsafe is Failsafe.SUMO_SAFE:
+            if safe_vids:
                 for vids, v_cmd in commanded:
-                    keep = [i for i, v in enumerate(vids) if v in bounds]
+                    keep = [i for i, v in enumerate(vids) if v in safe_vids]
                     if keep:
+                        stats.safe_vehicle_steps += len(keep)
                         actual = sim.speeds([vids[i] for i in keep])
                         stats.interventions += count_interventions(v_cmd[keep], actual)
             for vid in sim.departed():
@@ -314,12 +332,17 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                     continue
                 tb = sim.type_bounds(type_id)
                 bounds[vid] = (tb.accel, tb.decel, tb.min_gap, tb.max_speed)
-                sim.take_control(vid, sumo_safe=failsafe is Failsafe.SUMO_SAFE)
+                sumo_safe = failsafe_of[type_id] is Failsafe.SUMO_SAFE
+                sim.take_control(vid, sumo_safe=sumo_safe)
+                if sumo_safe:
+                    safe_vids.add(vid)
                 g.add(vid, bounds[vid])
                 stats.controlled.add(vid)
-            for collider, victim, kind in sim.collisions():
-                stats.collisions.append({"time": sim.time, "collider": collider,
-                                         "victim": victim, "type": kind})
+            for c in sim.collisions():
+                pair = (c["collider"], c["victim"])
+                if pair not in stats.colliding_pairs:  # with action warn a crash persists
+                    stats.colliding_pairs.add(pair)
+                    stats.collisions.append({"time": round(sim.time, 3), **c})
             stats.teleports += sim.teleports()
             sim.invalidate_speeds(sim.teleported())
             if stats.steps % SPEED_RESYNC_STEPS == 0:
@@ -375,6 +398,9 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
             "min_gap": stats.min_gap if math.isfinite(stats.min_gap) else None,
             "clamped_inputs": stats.clamped,
             "failsafe_interventions": stats.interventions,
+            "failsafe_intervention_share": (stats.interventions / stats.safe_vehicle_steps
+                                            if stats.safe_vehicle_steps else 0.0),
+            "controlled_vehicle_steps": stats.vehicle_steps,
             "fcd_rows": fcd.rows_written if fcd is not None else 0,
             "sumo_args": sim.args,
             "config": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items()

@@ -11,6 +11,8 @@ from .errors import UserInputError
 
 KIDL_MODEL_PARAM = "kidl.model"
 """vType ``<param>`` key that marks a type as KIDL-driven; its value names the model."""
+KIDL_FAILSAFE_PARAM = "kidl.failsafe"
+"""Optional vType ``<param>``: "none" (default) or "sumo-safe" for that type's vehicles."""
 DEFAULT_MODEL_REF = "default"
 """Param value meaning the runtime's default model (models/kidl.pt, else models/idm.pt)."""
 

@@ -323,9 +323,11 @@ class SumoSession:
                 gap[i] = np.nan
         return FcdRows(ids, vtype, lane, pos, odo, spd, acc, gap, leader)
 
-    def collisions(self) -> list[tuple[str, str, str]]:
-        """(collider, victim, type) of collisions in the last step."""
-        return [(c.collider, c.victim, c.type) for c in self.libsumo.simulation.getCollisions()]
+    def collisions(self) -> list[dict[str, object]]:
+        """Collisions of the last step: collider, victim, their vTypes, kind, lane, position."""
+        return [{"collider": c.collider, "victim": c.victim, "collider_type": c.colliderType,
+                 "victim_type": c.victimType, "type": c.type, "lane": c.lane,
+                 "pos": round(c.pos, 2)} for c in self.libsumo.simulation.getCollisions()]
 
     def teleported(self) -> tuple[str, ...]:
         """Vehicles that started or ended a teleport in the last step."""

@@ -80,6 +80,9 @@ class GridConfig:
     scale: list[float] = field(default_factory=lambda: [1.0])  # SUMO --scale [-]
     seed: list[int] = field(default_factory=lambda: [42])
     sumo: dict[str, list[Any]] = field(default_factory=dict)  # SUMO option -> values
+    vtype_share: dict[str, list[float]] = field(default_factory=dict)
+    """vType id -> shares [0, 1] of that type in every vTypeDistribution holding it (e.g. the
+    share of ``kidl_aggressive`` drivers); the distribution's other members share the rest."""
 
 
 @dataclass
@@ -112,6 +115,7 @@ class RunSpec:
     scale: float
     seed: int
     sumo_options: tuple[tuple[str, str], ...]
+    vtype_shares: tuple[tuple[str, float], ...]
     end: float | None
     failsafe: str
     sumo_args: tuple[str, ...]
@@ -128,6 +132,7 @@ class RunSpec:
              "model": self.model, "kidl_share": self.kidl_share, "scale": self.scale,
              "seed": self.seed}
         d.update({f"sumo.{k}": v for k, v in self.sumo_options})
+        d.update({f"share.{k}": v for k, v in self.vtype_shares})
         return d
 
 
@@ -163,6 +168,8 @@ def load_sweep(path: str | Path) -> SweepConfig:
             scale=[float(x) for x in _as_list(g.pop("scale", [1.0]))],
             seed=[int(x) for x in _as_list(g.pop("seed", [42]))],
             sumo={str(k): _as_list(v) for k, v in dict(g.pop("sumo", {})).items()},
+            vtype_share={str(k): [float(x) for x in _as_list(v)]
+                         for k, v in dict(g.pop("vtype_share", {})).items()},
         )
         if g:
             raise UserInputError(path, f"unknown [grid] key(s) {sorted(g)}")
@@ -187,9 +194,9 @@ def load_sweep(path: str | Path) -> SweepConfig:
         raise UserInputError(path, f"unknown key(s) {sorted(sw) + sorted(m)} in [sweep]/[measure]")
     if not grid.scenario:
         raise UserInputError(path, "[grid] scenario must name at least one .sumocfg")
-    for s in grid.kidl_share:
+    for s in grid.kidl_share + [x for v in grid.vtype_share.values() for x in v]:
         if s is not None and not 0.0 <= s <= 1.0:
-            raise UserInputError(path, f"kidl_share {s} is outside [0, 1]")
+            raise UserInputError(path, f"share {s} is outside [0, 1]")
     if any(x <= 0 for x in grid.scale):
         raise UserInputError(path, "scale values must be positive")
     return cfg
@@ -201,7 +208,8 @@ def _slug(value: Any) -> str:
 
 
 def expand(cfg: SweepConfig) -> list[RunSpec]:
-    """The sweep's runs in grid order (scenario, model, share, scale, seed, SUMO options).
+    """The sweep's runs in grid order (scenario, model, KIDL share, vType shares, scale, seed,
+    SUMO options).
 
     Run ids are readable and stable: ``<scenario>_<model>_s<share>_x<scale>_seed<seed>_<hash>``
     where the hash covers every setting that changes the result, so editing the TOML never
@@ -220,22 +228,34 @@ def expand(cfg: SweepConfig) -> list[RunSpec]:
               for m in cfg.grid.model]
     opt_names = sorted(cfg.grid.sumo)
     opt_values = [[str(v) for v in cfg.grid.sumo[k]] for k in opt_names]
+    vt_names = sorted(cfg.grid.vtype_share)
+    vt_values = [cfg.grid.vtype_share[k] for k in vt_names]
     out = Path(cfg.out).resolve()
     specs: list[RunSpec] = []
-    combos = itertools.product(scenarios, models, cfg.grid.kidl_share, cfg.grid.scale,
-                               cfg.grid.seed, itertools.product(*opt_values))
-    for i, (scn, model, share, scale, seed, opts) in enumerate(combos):
+    combos = itertools.product(scenarios, models, cfg.grid.kidl_share,
+                               itertools.product(*vt_values), cfg.grid.scale, cfg.grid.seed,
+                               itertools.product(*opt_values))
+    for i, (scn, model, share, vts, scale, seed, opts) in enumerate(combos):
         sumo_options = tuple(zip(opt_names, opts))
-        key = json.dumps([str(scn), model, share, scale, seed, sumo_options, cfg.end,
-                          cfg.failsafe, cfg.sumo_args, cfg.fcd_period, cfg.measure.edges,
-                          cfg.measure.warmup])
+        vtype_shares = tuple(zip(vt_names, vts))
+        if sum(vts) > 1.0 + 1e-9:
+            raise UserInputError(None, f"sweep {cfg.name}: vtype_share {dict(vtype_shares)} "
+                                       "sums to more than 1")
+        key_items = [str(scn), model, share, scale, seed, sumo_options, cfg.end, cfg.failsafe,
+                     cfg.sumo_args, cfg.fcd_period, cfg.measure.edges, cfg.measure.warmup]
+        if vtype_shares:  # only when used, so ids of sweeps without it stay as they were
+            key_items.append(vtype_shares)
+        key = json.dumps(key_items)
         h = hashlib.sha256(key.encode()).hexdigest()[:8]
         mname = "scn" if model == SCENARIO_MODEL else Path(model).stem
         share_s = "as-is" if share is None else _slug(share)
-        run_id = f"{_slug(scn.stem)}_{_slug(mname)}_s{share_s}_x{_slug(scale)}_seed{seed}_{h}"
+        vt_s = "".join(f"_{_slug(k)}{_slug(v)}" for k, v in vtype_shares)
+        run_id = (f"{_slug(scn.stem)}_{_slug(mname)}_s{share_s}{vt_s}_x{_slug(scale)}"
+                  f"_seed{seed}_{h}")
         specs.append(RunSpec(
             run_id=run_id, index=i, scenario=str(scn), model=model, kidl_share=share,
-            scale=scale, seed=seed, sumo_options=sumo_options, end=cfg.end,
+            scale=scale, seed=seed, sumo_options=sumo_options, vtype_shares=vtype_shares,
+            end=cfg.end,
             failsafe=cfg.failsafe, sumo_args=tuple(cfg.sumo_args), keep_fcd=cfg.keep_fcd,
             fcd_period=cfg.fcd_period, plots=cfg.plots,
             measure_edges=tuple(cfg.measure.edges), warmup=cfg.measure.warmup,
@@ -287,6 +307,55 @@ def set_kidl_share(trees: list[etree._ElementTree], share: float) -> int:
             else:
                 dist.set("probabilities", " ".join(f"{p:.12g}" for p in new))
             changed += 1
+    return changed
+
+
+def _members(dist: etree._Element) -> tuple[list[str], list[float], list[etree._Element]]:
+    members = dist.findall("vType")
+    if members:
+        return ([m.get("id") for m in members],
+                [float(m.get("probability", "1")) for m in members], members)
+    ids = dist.get("vTypes", "").split()
+    given = dist.get("probabilities", "").split()
+    return ids, ([float(x) for x in given] if given else [1.0] * len(ids)), []
+
+
+def _store(dist: etree._Element, members: list[etree._Element], probs: list[float]) -> None:
+    if members:
+        for m, p in zip(members, probs):
+            m.set("probability", f"{p:.12g}")
+    else:
+        dist.set("probabilities", " ".join(f"{p:.12g}" for p in probs))
+
+
+def set_vtype_shares(trees: list[etree._ElementTree], shares: dict[str, float],
+                     where: str | Path) -> int:
+    """Give each named vType its share [0, 1] in every vTypeDistribution holding it; the
+    distribution's other members share the rest in their original proportions.
+
+    Raises :class:`UserInputError` when a named vType is in no distribution. Returns how many
+    distributions were changed.
+    """
+    changed, found = 0, set()
+    for t in trees:
+        for dist in t.getroot().iter("vTypeDistribution"):
+            ids, probs, members = _members(dist)
+            named = [i for i in ids if i in shares]
+            if not named:
+                continue
+            found.update(named)
+            rest = 1.0 - sum(shares[i] for i in named)
+            others = [k for k, i in enumerate(ids) if i not in shares]
+            tot = sum(probs[k] for k in others)
+            new = [shares[i] if i in shares else
+                   rest * (probs[k] / tot if tot > 0 else 1.0 / len(others))
+                   for k, i in enumerate(ids)]
+            _store(dist, members, new)
+            changed += 1
+    missing = sorted(set(shares) - found)
+    if missing:
+        raise UserInputError(where, f"vtype_share names vType(s) {missing} that are in no "
+                                    "vTypeDistribution")
     return changed
 
 
@@ -349,6 +418,8 @@ def prepare_scenario(spec: RunSpec, run_dir: Path) -> tuple[Path, list[str]]:
         if n == 0:
             raise UserInputError(src, "kidl_share is set but the scenario has no "
                                       "vTypeDistribution mixing KIDL and other vTypes")
+    if spec.vtype_shares:
+        set_vtype_shares([trees[p] for p in vtype_files], dict(spec.vtype_shares), src)
     rewritten: dict[Path, Path] = {}
     for k, p in enumerate(sorted(vtype_files)):
         for prm in trees[p].getroot().iter("param"):
@@ -604,13 +675,34 @@ class SweepOutcome:
     failures: list[dict[str, Any]] = field(default_factory=list)
 
 
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def _clean_stale_attempts(out: Path) -> None:
+    """Remove attempt folders in ``OUT/.tmp`` whose process is gone (a killed sweep's)."""
+    for d in (out / ".tmp").glob("*"):
+        try:
+            pid = int(d.name.rsplit("-", 2)[-2])
+        except (IndexError, ValueError):
+            pid = -1
+        if pid <= 0 or not _pid_alive(pid):
+            shutil.rmtree(d, ignore_errors=True)
+
+
 def run_sweep(cfg: SweepConfig, jobs: int | None = None, executor: Executor | None = None,
               progress: bool = True) -> SweepOutcome:
     """Run every unfinished run of the sweep, then write ``OUT/results.parquet``."""
     specs = expand(cfg)
     out = Path(cfg.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
-    shutil.rmtree(out / ".tmp", ignore_errors=True)  # attempts of a killed sweep
+    _clean_stale_attempts(out)
     _write_json_atomic(out / "sweep.json", {
         "name": cfg.name, "config": asdict(cfg), "runs": [s.run_id for s in specs]})
     todo = [s for s in specs if not is_complete(out / RUNS_DIR / s.run_id, s.run_id)]

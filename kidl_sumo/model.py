@@ -157,7 +157,10 @@ class ModelCard:
                                                       else f"{k}={v}"
                                                       for k, v in md["parameters"].items()))
         if md.get("training"):
-            lines.append("training:     " + json.dumps(md["training"], sort_keys=True))
+            lines.append("training:")
+            for key, val in sorted(md["training"].items()):
+                lines.append(f"  {key}: " + (json.dumps(val, sort_keys=True)
+                                             if isinstance(val, (dict, list)) else str(val)))
         stab = self.stability
         if stab:
             lines.append("stability:")

@@ -63,6 +63,10 @@ class RunConfig:
     fcd_period: float = STEP_LENGTH  # [s]
     plots: bool = True
     step_length: float = STEP_LENGTH  # [s]
+    torch_threads: int = 1
+    """Intra-op threads for model inference during the run (restored afterwards): batches of
+    at most a few thousand rows are fastest on one thread, and extra threads stall badly when
+    the cores are busy (measured: 9 ms vs 0.6 ms per call for 22 rows on a loaded machine)."""
     scripted: dict[str, Callable[[float], float]] = field(default_factory=dict)
     """Vehicles driven by a speed profile: id -> speed [m/s] at time t [s] (e.g. a platoon
     leader's disturbance); they are commanded like KIDL vehicles (speed mode 32)."""
@@ -241,11 +245,14 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
     if cfg.model is not None:
         load_model(cfg.model)  # refuse a bad --model before SUMO starts
     route_info: dict[str, tuple[float, bool]] = {}
+    import torch
+    threads_before = torch.get_num_threads()
     fcd = _FcdWriter(out / "fcd.parquet") if (out is not None and cfg.write_fcd) else None
     sim = SumoSession(cfg.sumocfg, step_length=cfg.step_length, seed=cfg.seed, end=cfg.end,
                       extra_args=cfg.sumo_args)
     bar = None
     try:
+        torch.set_num_threads(max(1, cfg.torch_threads))
         by_type = _load_groups(sim, cfg)
         failsafe_of = {t: forced_failsafe or _type_failsafe(sim, cfg, t) for t in by_type}
         summary["failsafes"] = {t: f.value for t, f in failsafe_of.items()}
@@ -372,6 +379,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
         summary["error"] = str(exc)
         raise
     finally:
+        torch.set_num_threads(threads_before)
         sim_time = sim.time if sim._open else None
         sim.close()
         if bar is not None:

@@ -53,6 +53,9 @@ RESULTS_FILE = "results.parquet"
 """Name of the results table in a sweep folder."""
 RUNS_DIR = "runs"
 """Sub-folder of finished runs."""
+EDGEDATA_PERIOD = 10.0
+"""Aggregation period [s] of the study-segment edgeData (the speed time series behind
+``wave_amplification``)."""
 
 
 # ---------------------------------------------------------------- configuration ---------------
@@ -79,6 +82,7 @@ class GridConfig:
     kidl_share: list[float | None] = field(default_factory=lambda: [None])  # [0, 1]; None: as is
     scale: list[float] = field(default_factory=lambda: [1.0])  # SUMO --scale [-]
     seed: list[int] = field(default_factory=lambda: [42])
+    failsafe: list[str] = field(default_factory=list)  # empty: the [sweep] failsafe
     sumo: dict[str, list[Any]] = field(default_factory=dict)  # SUMO option -> values
     vtype_share: dict[str, list[float]] = field(default_factory=dict)
     """vType id -> shares [0, 1] of that type in every vTypeDistribution holding it (e.g. the
@@ -130,7 +134,7 @@ class RunSpec:
         """The grid coordinates of this run (the results table's parameter columns)."""
         d = {"run_id": self.run_id, "index": self.index, "scenario": self.scenario,
              "model": self.model, "kidl_share": self.kidl_share, "scale": self.scale,
-             "seed": self.seed}
+             "failsafe": self.failsafe, "seed": self.seed}
         d.update({f"sumo.{k}": v for k, v in self.sumo_options})
         d.update({f"share.{k}": v for k, v in self.vtype_shares})
         return d
@@ -167,6 +171,7 @@ def load_sweep(path: str | Path) -> SweepConfig:
                         for x in _as_list(g.pop("kidl_share", ["scenario"]))],
             scale=[float(x) for x in _as_list(g.pop("scale", [1.0]))],
             seed=[int(x) for x in _as_list(g.pop("seed", [42]))],
+            failsafe=[str(x) for x in _as_list(g.pop("failsafe", []))],
             sumo={str(k): _as_list(v) for k, v in dict(g.pop("sumo", {})).items()},
             vtype_share={str(k): [float(x) for x in _as_list(v)]
                          for k, v in dict(g.pop("vtype_share", {})).items()},
@@ -197,6 +202,9 @@ def load_sweep(path: str | Path) -> SweepConfig:
     for s in grid.kidl_share + [x for v in grid.vtype_share.values() for x in v]:
         if s is not None and not 0.0 <= s <= 1.0:
             raise UserInputError(path, f"share {s} is outside [0, 1]")
+    for f in grid.failsafe + [cfg.failsafe]:
+        if f not in ("none", "sumo-safe"):
+            raise UserInputError(path, f"failsafe {f!r} is not one of none, sumo-safe")
     if any(x <= 0 for x in grid.scale):
         raise UserInputError(path, "scale values must be positive")
     return cfg
@@ -233,15 +241,16 @@ def expand(cfg: SweepConfig) -> list[RunSpec]:
     out = Path(cfg.out).resolve()
     specs: list[RunSpec] = []
     combos = itertools.product(scenarios, models, cfg.grid.kidl_share,
-                               itertools.product(*vt_values), cfg.grid.scale, cfg.grid.seed,
+                               itertools.product(*vt_values), cfg.grid.scale,
+                               cfg.grid.failsafe or [cfg.failsafe], cfg.grid.seed,
                                itertools.product(*opt_values))
-    for i, (scn, model, share, vts, scale, seed, opts) in enumerate(combos):
+    for i, (scn, model, share, vts, scale, failsafe, seed, opts) in enumerate(combos):
         sumo_options = tuple(zip(opt_names, opts))
         vtype_shares = tuple(zip(vt_names, vts))
         if sum(vts) > 1.0 + 1e-9:
             raise UserInputError(None, f"sweep {cfg.name}: vtype_share {dict(vtype_shares)} "
                                        "sums to more than 1")
-        key_items = [str(scn), model, share, scale, seed, sumo_options, cfg.end, cfg.failsafe,
+        key_items = [str(scn), model, share, scale, seed, sumo_options, cfg.end, failsafe,
                      cfg.sumo_args, cfg.fcd_period, cfg.measure.edges, cfg.measure.warmup]
         if vtype_shares:  # only when used, so ids of sweeps without it stay as they were
             key_items.append(vtype_shares)
@@ -250,13 +259,14 @@ def expand(cfg: SweepConfig) -> list[RunSpec]:
         mname = "scn" if model == SCENARIO_MODEL else Path(model).stem
         share_s = "as-is" if share is None else _slug(share)
         vt_s = "".join(f"_{_slug(k)}{_slug(v)}" for k, v in vtype_shares)
-        run_id = (f"{_slug(scn.stem)}_{_slug(mname)}_s{share_s}{vt_s}_x{_slug(scale)}"
+        fs_s = "" if failsafe == "none" else f"_{_slug(failsafe)}"
+        run_id = (f"{_slug(scn.stem)}_{_slug(mname)}_s{share_s}{vt_s}_x{_slug(scale)}{fs_s}"
                   f"_seed{seed}_{h}")
         specs.append(RunSpec(
             run_id=run_id, index=i, scenario=str(scn), model=model, kidl_share=share,
             scale=scale, seed=seed, sumo_options=sumo_options, vtype_shares=vtype_shares,
             end=cfg.end,
-            failsafe=cfg.failsafe, sumo_args=tuple(cfg.sumo_args), keep_fcd=cfg.keep_fcd,
+            failsafe=failsafe, sumo_args=tuple(cfg.sumo_args), keep_fcd=cfg.keep_fcd,
             fcd_period=cfg.fcd_period, plots=cfg.plots,
             measure_edges=tuple(cfg.measure.edges), warmup=cfg.measure.warmup,
             sweep_out=str(out)))
@@ -442,8 +452,9 @@ def prepare_scenario(spec: RunSpec, run_dir: Path) -> tuple[Path, list[str]]:
         measure_add = scen_dir / "measure.add.xml"
         measure_add.write_text(
             '<additional>\n    <edgeData id="sweep_measure" file="{}" begin="{:g}" '
-            'excludeEmpty="false" edges="{}"/>\n</additional>\n'.format(
-                run_dir / "edgedata.xml", spec.warmup, " ".join(spec.measure_edges)))
+            'period="{:g}" excludeEmpty="false" edges="{}"/>\n</additional>\n'.format(
+                run_dir / "edgedata.xml", spec.warmup, EDGEDATA_PERIOD,
+                " ".join(spec.measure_edges)))
         inp = root.find("input")
         if inp is None:
             inp = etree.SubElement(root, "input")
@@ -483,35 +494,55 @@ def parse_tripinfo(path: Path, warmup: float) -> dict[str, float | int | None]:
 
 
 def parse_edgedata(path: Path, edges: tuple[str, ...]) -> dict[str, float | None]:
-    """Segment measures from an edgeData file: vehicles leaving the last edge, segment travel
-    time [s] (sum of edge travel times), length-weighted space-mean speed [m/s]."""
+    """Segment measures from a periodic edgeData file.
+
+    ``segment_left``: vehicles leaving the last edge; ``segment_travel_time`` [s]: sum over the
+    edges of length / mean speed (mean speed weighted by the vehicles' sampled seconds);
+    ``segment_speed`` [m/s]: segment length / travel time; ``wave_amplification`` [-]: standard
+    deviation over the intervals of the first edge's mean speed divided by that of the last
+    edge's (> 1: speed oscillations grow as they travel upstream); ``segment_interval`` [s].
+    """
     out: dict[str, float | None] = {"segment_left": None, "segment_travel_time": None,
-                                    "segment_speed": None, "segment_interval": None}
+                                    "segment_speed": None, "segment_interval": None,
+                                    "wave_amplification": None}
     if not path.is_file() or not edges:
         return out
     root = etree.parse(str(path)).getroot()
-    tt: dict[str, float] = {}
-    spd: dict[str, float] = {}
+    length: dict[str, float] = {}
+    weighted: dict[str, float] = {e: 0.0 for e in edges}
+    seconds: dict[str, float] = {e: 0.0 for e in edges}
+    series: dict[str, list[float]] = {e: [] for e in edges}
     left = 0.0
     span = 0.0
     for iv in root.iter("interval"):
         span += float(iv.get("end")) - float(iv.get("begin"))
         for e in iv.iter("edge"):
             eid = e.get("id")
+            if eid not in seconds:
+                continue
             if eid == edges[-1]:
                 left += float(e.get("left", "0"))
-            if e.get("traveltime") is not None:
-                tt[eid] = float(e.get("traveltime"))
-            if e.get("speed") is not None:
-                spd[eid] = float(e.get("speed"))
+            sp, tt = e.get("speed"), e.get("traveltime")
+            if sp is None or tt is None:
+                continue
+            sp_f, ss = float(sp), float(e.get("sampledSeconds", "0"))
+            length.setdefault(eid, sp_f * float(tt))
+            weighted[eid] += sp_f * ss
+            seconds[eid] += ss
+            series[eid].append(sp_f)
     out["segment_left"] = left
     out["segment_interval"] = span
-    if all(e in tt for e in edges):
-        out["segment_travel_time"] = sum(tt[e] for e in edges)
-    if all(e in spd for e in edges) and all(e in tt for e in edges):
-        length = sum(spd[e] * tt[e] for e in edges)
-        out["segment_speed"] = length / out["segment_travel_time"] if out[
-            "segment_travel_time"] else None
+    if all(seconds[e] > 0 and e in length for e in edges):
+        speed = {e: weighted[e] / seconds[e] for e in edges}
+        tt_total = sum(length[e] / speed[e] for e in edges)
+        out["segment_travel_time"] = tt_total
+        out["segment_speed"] = sum(length[e] for e in edges) / tt_total
+    first, last = series[edges[0]], series[edges[-1]]
+    if len(edges) > 1 and len(first) > 1 and len(last) > 1:
+        import numpy as np
+        s_last = float(np.std(last))
+        if s_last > 0:
+            out["wave_amplification"] = float(np.std(first)) / s_last
     return out
 
 

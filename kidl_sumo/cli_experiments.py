@@ -12,7 +12,9 @@ from .stringtest import STRING_TOLERANCE
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("platoon", help="100-vehicle platoon disturbance test (string stability)")
-    p.add_argument("--model", type=Path, default=None, help="model file (default: models/kidl.pt)")
+    p.add_argument("--model", type=Path, nargs="+", default=None,
+                   help="model file(s) (default: models/kidl.pt); several: one folder each "
+                        "plus a combined README.md table")
     p.add_argument("--speed", type=float, nargs="+", required=True, metavar="V_E",
                    help="equilibrium speed(s) [m/s]")
     p.add_argument("--vehicles", type=int, default=100)
@@ -35,24 +37,32 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _platoon(args: argparse.Namespace) -> int:
-    from .experiments import PlatoonConfig, run_platoon
+    from .experiments import PlatoonConfig, platoon_report, run_platoon
     if args.vehicles < 2:
         raise UserInputError(None, "--vehicles must be at least 2")
-    model = args.model or default_model_path()
-    out = args.out or Path("runs") / f"platoon_{model.stem}"
-    rows = run_platoon(PlatoonConfig(model=model, speeds=args.speed, out=out,
-                                     vehicles=args.vehicles, duration=args.duration,
-                                     tolerance=args.tolerance))
-    print(f"{'v_e':>6} {'s_e':>8} {'verdict':>16} {'max growth':>11} {'margin':>9} agrees")
-    for r in rows:
-        growth = r.get("max_difference")
-        print(f"{r['v_e']:6.1f} {r['s_e']:8.2f} {r['verdict']:>16} "
-              f"{growth if growth is None else format(growth, '+.2e'):>11} "
-              f"{r['margin']:+9.4f} {r['agrees']}")
-    for r in rows:
-        if r.get("agrees") is False:
-            print(f"DISAGREEMENT at v_e = {r['v_e']:g} m/s: {r['note']}")
-    print(f"outputs: {out}/results.csv, {out}/verdicts.png, {out}/v*/platoon.png")
+    models = args.model or [default_model_path()]
+    out = args.out or Path("runs") / ("platoon" if len(models) > 1
+                                      else f"platoon_{models[0].stem}")
+    results = {}
+    for model in models:
+        folder = out / model.stem if len(models) > 1 else out
+        rows = run_platoon(PlatoonConfig(model=model, speeds=args.speed, out=folder,
+                                         vehicles=args.vehicles, duration=args.duration,
+                                         tolerance=args.tolerance))
+        results[model.stem] = rows
+        print(f"== {model}")
+        print(f"{'v_e':>6} {'s_e':>8} {'verdict':>16} {'max growth':>11} {'margin':>9} agrees")
+        for r in rows:
+            growth = r.get("max_difference")
+            print(f"{r['v_e']:6.1f} {r['s_e']:8.2f} {r['verdict']:>16} "
+                  f"{'-' if growth is None else format(growth, '+.2e'):>11} "
+                  f"{r['margin']:+9.4f} {r['agrees']}")
+        for r in rows:
+            if r.get("agrees") is False:
+                print(f"DISAGREEMENT at v_e = {r['v_e']:g} m/s: {r['note']}")
+    md = platoon_report(results, out)
+    print(f"outputs: {md}, {out}/platoon_results.csv, per model: results.csv, verdicts.png, "
+          "v*/platoon.png")
     return 0
 
 

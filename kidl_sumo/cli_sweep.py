@@ -30,6 +30,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     wi.add_argument("results_dir", type=Path, help="the sweep folder (holds results.parquet)")
     wi.add_argument("--out", type=Path, default=None,
                     help="report folder (default RESULTS_DIR/whatif)")
+    wi.add_argument("--x", default=None, metavar="COLUMN",
+                    help="share column to plot against (default kidl_share, or the sweep's "
+                         "one vtype_share column, e.g. share.kidl_aggressive)")
     wi.set_defaults(func=_whatif)
 
 
@@ -58,7 +61,7 @@ def _sweep(args: argparse.Namespace) -> int:
 
 def _whatif(args: argparse.Namespace) -> int:
     from .whatif import whatif_report
-    rep = whatif_report(args.results_dir, args.out)
+    rep = whatif_report(args.results_dir, args.out, x=args.x)
     print(rep.markdown.read_text())
     print(f"written: {rep.markdown}, {rep.figure}, {rep.table}")
     return 0

@@ -345,3 +345,34 @@ def run_ring(cfg: RingConfig) -> dict[str, Any]:
     fig.savefig(cfg.out / "speed_std.png")
     plt.close(fig)
     return result
+
+
+def platoon_report(results: dict[str, list[dict[str, Any]]], out: Path) -> Path:
+    """Markdown table (model x v_e: verdict, max growth, margin, agreement) + combined CSV."""
+    rows = [r for rs in results.values() for r in rs]
+    pd.DataFrame(rows).to_csv(out / "platoon_results.csv", index=False)
+    lines = ["# Platoon disturbance test in SUMO", "",
+             "100 vehicles at the model's own equilibrium gap; at t = 6 s the leader brakes at "
+             "0.5 m/s^2 for 3 s, then accelerates at 0.5 m/s^2 for 3 s; 100 s at 0.1 s steps "
+             f"(ballistic). Stable when no ||u_i||_inf - ||u_(i-1)||_inf exceeds "
+             f"{STRING_TOLERANCE} m/s. Theory: the string margin f_v^2 - 2 f_s + 2 f_v f_dv at "
+             "the same equilibrium (model card, else finite differences).", "",
+             "| model | v_e [m/s] | s_e [m] | SUMO verdict | max growth [m/s] | "
+             "peak follower / leader | margin [1/s^2] | theory predicts | agree |",
+             "| --- | ---: | ---: | --- | ---: | ---: | ---: | --- | --- |"]
+    for r in rows:
+        growth = r.get("max_difference")
+        amp = r.get("amplification")
+        lines.append(
+            f"| {r['model']} | {r['v_e']:g} | {r['s_e']:.2f} | {r['verdict']} | "
+            f"{'' if growth is None else format(growth, '+.2e')} | "
+            f"{'' if amp is None else format(amp, '.3f')} | {r['margin']:+.4f} | "
+            f"{'stable' if r['predicted_stable'] else 'unstable'} | "
+            f"{'' if r.get('agrees') is None else ('yes' if r['agrees'] else '**no**')} |")
+    dis = [r for r in rows if r.get("agrees") is False]
+    lines += ["", f"Disagreements between SUMO and theory: {len(dis)}", ""]
+    for r in dis:
+        lines.append(f"- {r['model']} at v_e = {r['v_e']:g} m/s: {r['note']}")
+    md = out / "README.md"
+    md.write_text("\n".join(lines) + "\n")
+    return md

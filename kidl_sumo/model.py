@@ -136,24 +136,24 @@ class ModelCard:
         """Human-readable model card, one fact per line (used by ``kidl-sumo inspect``)."""
         md = self.metadata
         lines = [
-            f"model:        {self.name}",
-            f"file:         {self.path}",
-            f"contract:     v{md.get('contract_version')}  inputs {md.get('inputs')}  "
+            f"model:         {self.name}",
+            f"file:          {self.path}",
+            f"contract:      v{md.get('contract_version')}  inputs {md.get('inputs')}  "
             f"dtype {self.dtype}",
-            f"units:        {md.get('units')}",
-            f"gap:          {md.get('gap_definition')}",
-            f"dv:           {md.get('dv_definition')}",
-            f"free road:    {md.get('free_road', FREE_ROAD_RULE)}",
-            "domain:       "
+            f"units:         {md.get('units')}",
+            f"gap:           {md.get('gap_definition')}",
+            f"dv:            {md.get('dv_definition')}",
+            f"free road:     {md.get('free_road', FREE_ROAD_RULE)}",
+            "domain:        "
             + ", ".join(f"{k} [{lo:g}, {hi:g}] {UNITS[k]}" for k, (lo, hi) in
                         ((k, getattr(self.domain, k)) for k in INPUT_COLUMNS)),
         ]
         for key in ("description", "style", "teacher", "prompt_hash", "label_set_hash"):
             if md.get(key) is not None:
                 val = md[key]
-                lines.append(f"{key + ':':<14}{json.dumps(val) if isinstance(val, dict) else val}")
+                lines.append(f"{key + ':':<15}{json.dumps(val) if isinstance(val, dict) else val}")
         if md.get("parameters"):
-            lines.append("parameters:   " + ", ".join(f"{k}={v:g}" if isinstance(v, (int, float))
+            lines.append("parameters:    " + ", ".join(f"{k}={v:g}" if isinstance(v, (int, float))
                                                       else f"{k}={v}"
                                                       for k, v in md["parameters"].items()))
         if md.get("training"):
@@ -176,7 +176,7 @@ class ModelCard:
                 for e in eq[::step]:
                     lines.append(f"    {e['v']:8.2f} {e['s']:8.2f} {e['string_margin']:+.4g}")
         else:
-            lines.append("stability:    (no stability report in this file)")
+            lines.append("stability:     (no stability report in this file)")
         return lines
 
 

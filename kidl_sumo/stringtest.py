@@ -60,8 +60,11 @@ class StringVerdict:
 
     @property
     def amplification(self) -> float:
-        """||u_last|| / ||u_leader||: < 1 damped, > 1 amplified along the platoon."""
-        return float(self.norms[-1] / self.norms[0]) if self.norms[0] > 0 else float("nan")
+        """max over followers of ||u_i|| / ||u_leader||: <= 1 damped, > 1 amplified somewhere
+        along the platoon (the tail may not be reached by the wave within the duration)."""
+        if self.norms.size < 2 or self.norms[0] <= 0:
+            return float("nan")
+        return float(np.max(self.norms[1:]) / self.norms[0])
 
 
 def string_verdict(speeds: np.ndarray, v_e: float, tolerance: float = STRING_TOLERANCE

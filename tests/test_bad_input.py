@@ -116,4 +116,4 @@ def test_vtype_names_missing_model(ring_cfg):
 def test_inspect_prints_card(idm_model_path):
     proc = _cli("inspect", str(idm_model_path))
     assert proc.returncode == 0, proc.stderr
-    assert "model:        idm" in proc.stdout and "v0=30" in proc.stdout
+    assert "model:         idm" in proc.stdout and "v0=30" in proc.stdout

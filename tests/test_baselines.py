@@ -31,10 +31,9 @@ def idm_batches() -> dict[str, PairBatch]:
 def test_idm_calibration_recovers_known_parameters(idm_batches):
     cfg = IDMCalibConfig(popsize=8, maxiter=60, seed=1, tol=1e-8)
     res = calibrate_idm(idm_batches["train"], idm_batches["val"], cfg)
-    assert res.train_rmse < 0.15 and res.val_rmse < 0.2
-    got = res.params
-    for name, rel in (("T", 0.08), ("s0", 0.15), ("a", 0.2), ("b", 0.3), ("v0", 0.15)):
-        assert getattr(got, name) == pytest.approx(getattr(TRUE, name), rel=rel), name
+    assert res.train_rmse < 0.05 and res.val_rmse < 0.05
+    for name in ("v0", "T", "s0", "a", "b"):  # recovered within ~1 %, tested at 5 %
+        assert getattr(res.params, name) == pytest.approx(getattr(TRUE, name), rel=0.05), name
     assert len(res.candidates) == cfg.n_select and res.evaluations > 0
 
 

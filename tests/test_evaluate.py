@@ -51,7 +51,7 @@ def test_aggregate_matches_paper_table():
 
 def test_evaluate_end_to_end(shared, tmp_path, monkeypatch):
     monkeypatch.setenv("KIDL_SHARED_DIR", str(shared))
-    kidl = save_idm(tmp_path / "models" / "kidl-test.pt", PARAMS["ngsim_i80"], name="kidl-test")
+    save_idm(tmp_path / "models" / "kidl-test.pt", PARAMS["ngsim_i80"], name="kidl-test")
     out = tmp_path / "gen"
     rc = main(["--out", str(out), "--models", str(tmp_path / "models" / "kidl*.pt"),
                "--seed", "7", "--ga-popsize", "4", "--ga-generations", "6", "--epochs", "2"])
@@ -79,3 +79,33 @@ def test_evaluate_end_to_end(shared, tmp_path, monkeypatch):
     assert splits["split"].value_counts().to_dict() == {"train": 6, "val": 2, "test": 2}
     md = (out / "generalization.md").read_text()
     assert "IDM*" in md and "KIDL-test" in md
+
+
+def test_register_adds_evaluate_subcommand():
+    import argparse
+
+    from kidl_train import cli_evaluate
+    ap = argparse.ArgumentParser()
+    sub = ap.add_subparsers(dest="command")
+    cli_evaluate.register(sub)
+    args = ap.parse_args(["evaluate", "--out", "x", "--datasets", "openacc", "--seed", "3"])
+    assert args.func is cli_evaluate.cmd_evaluate and args.seed == 3
+    assert args.datasets == ["openacc"] and args.models == [cli_evaluate.DEFAULT_MODELS]
+
+
+def test_unknown_dataset_is_refused(tmp_path):
+    assert main(["--out", str(tmp_path), "--datasets", "nope"]) == 2
+
+
+@pytest.mark.slow
+def test_evaluate_on_shared_subset(tmp_path):
+    """The real shared sets, 30 pairs each, small GA: runs and ranks (slow, ~1 min)."""
+    from kidl_train.loaders import shared_dir
+    if not (shared_dir() / "data" / SHARED_DATASETS["openacc"].file).is_file():
+        pytest.skip("shared data not present")
+    idm = save_idm(tmp_path / "idm.pt")
+    out = tmp_path / "gen"
+    assert main(["--out", str(out), "--models", str(idm), "--max-pairs", "30",
+                 "--ga-popsize", "4", "--ga-generations", "8", "--epochs", "3"]) == 0
+    table = pd.read_csv(out / "generalization.csv")
+    assert len(table) == 10 and table["aggregated"].notna().all()

@@ -14,6 +14,7 @@ COMMAND_MODULES = (
     "kidl_train.cli_labels",     # sample, label, votes
     "kidl_train.cli_fit",        # fit, stability, sweep-theta
     "kidl_train.cli_evaluate",   # evaluate
+    "kidl_train.cli_profiles",   # profiles
 )
 
 

@@ -49,14 +49,17 @@ class ProfileCurves:
 
 
 def free_road_speed(model: CarFollowingModel) -> float:
-    """Speed [m/s] where the free-road acceleration a(v, s_max, 0) reaches 0 (nan: none)."""
+    """Speed [m/s] where the free-road acceleration a(v, s_max, 0) reaches 0.
+
+    ``inf`` when the model still accelerates at the top of its speed domain (the vType's
+    maxSpeed then caps it), ``nan`` when it decelerates everywhere."""
     lo, hi = model.domain.v
     v = np.linspace(lo, hi, 801)
     s_free, dv_free = model.free_road_input()
     a = model.predict(v, np.full_like(v, s_free), np.full_like(v, dv_free))
     idx = np.nonzero((a[:-1] > 0) & (a[1:] <= 0))[0]
     if not idx.size:
-        return float("nan")
+        return float("inf") if a[-1] > 0 else float("nan")
     a0, a1 = a[idx[0]], a[idx[0] + 1]
     return float(v[idx[0]] + (v[idx[0] + 1] - v[idx[0]]) * a0 / (a0 - a1))
 
@@ -113,6 +116,10 @@ def replay_errors(models: dict[str, CarFollowingModel], seed: int = 0) -> pd.Dat
     return pd.DataFrame(rows)
 
 
+def _speed(v: float, speeds: np.ndarray) -> str:
+    return f"> {speeds[-1]:g} m/s" if v == float("inf") else f"{v:.1f} m/s"
+
+
 def _plot(curves: list[ProfileCurves], png: Path) -> Path:
     import matplotlib
     matplotlib.use("Agg")
@@ -121,7 +128,8 @@ def _plot(curves: list[ProfileCurves], png: Path) -> Path:
     fig, (ax1, ax2, ax3) = plt.subplots(1, 3, figsize=(15, 4.2), dpi=110)
     for c in curves:
         col = colours.get(c.name)
-        ax1.plot(c.v, c.s_e, label=f"{c.name} (free speed {c.free_speed:.1f} m/s)", color=col)
+        ax1.plot(c.v, c.s_e, label=f"{c.name} (free speed {_speed(c.free_speed, c.v)})",
+                 color=col)
         ax2.plot(c.v, c.headway, label=c.name, color=col)
         ax3.plot(c.v, c.margin, label=c.name, color=col)
     ax1.set(xlabel="equilibrium speed v_e [m/s]", ylabel="equilibrium gap s_e [m]",
@@ -156,7 +164,7 @@ def write_profile_report(cfg: ProfileReportConfig) -> dict[str, Any]:
              "names the driver style; everything else is the normal prompt). Made by "
              "`kidl-train profiles --out reports/profiles`.", "",
              f"![profiles]({png.name})", "",
-             "| profile | model | style (card) | free-road speed [m/s] | s_e at 10 / 20 / 30 "
+             "| profile | model | style (card) | free-road speed | s_e at 10 / 20 / 30 "
              "m/s [m] | headway at 20 m/s [s] | min string margin [1/s^2] | string stable | "
              "monotonicity violations |",
              "| --- | --- | --- | ---: | --- | ---: | ---: | --- | ---: |"]
@@ -166,7 +174,7 @@ def write_profile_report(cfg: ProfileReportConfig) -> dict[str, Any]:
         at = {v: c.s_e[np.argmin(np.abs(c.v - v))] for v in (10, 20, 30)}
         lines.append(
             f"| {c.name} | `{Path(cfg.models[c.name]).name}` | {m.card.style} | "
-            f"{c.free_speed:.1f} | {at[10]:.1f} / {at[20]:.1f} / {at[30]:.1f} | "
+            f"{_speed(c.free_speed, np.array([m.domain.v[1]]))} | {at[10]:.1f} / {at[20]:.1f} / {at[30]:.1f} | "
             f"{c.headway[np.argmin(np.abs(c.v - 20))]:.2f} | "
             f"{np.nanmin(c.margin):+.4f} | {stab.get('string_stable')} | "
             f"{stab.get('monotonicity_violation_share')} |")

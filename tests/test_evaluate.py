@@ -9,7 +9,7 @@ from cf_synth import pairs_to_long, simulate_pair
 
 from kidl_sumo.idm import IDMParameters, save_idm
 from kidl_train.cli_evaluate import main
-from kidl_train.evaluate import aggregate, build_table
+from kidl_train.evaluate import aggregate, bootstrap_aggregate, build_table
 from kidl_train.loaders import SHARED_DATASETS
 
 PARAMS = {
@@ -49,6 +49,22 @@ def test_aggregate_matches_paper_table():
     assert t.loc[0, "collisions"] == 3 and t.loc[0, "aggregated"] == pytest.approx(6.218, 1e-3)
 
 
+def test_bootstrap_paired_ranking():
+    rows = []
+    for d, star in (("a", 4.0), ("b", 6.0)):
+        for k in range(20):
+            for model, train, err in (("IDM", d, star), ("IDM", "b" if d == "a" else "a",
+                                                          star * 1.5), ("good", "x", star * 0.9)):
+                rows.append({"train_data": train, "model": model, "test_data": d,
+                             "pair_id": f"{d}{k}", "samples": 100,
+                             "spacing_rmse": err * (1 + 0.3 * ((k * 7) % 5 - 2) / 2)})
+    b = bootstrap_aggregate(pd.DataFrame(rows), ["a", "b"], n_boot=300,
+                            ranking=[("x", "good"), ("a", "IDM")]).set_index("model")
+    good = b.loc["good"]
+    assert good["p_best"] == 1.0 and good["aggregated_lo"] <= good["aggregated_hi"]
+    assert good["p_beats_next"] == 1.0 and b["p_beats_next"].isna().sum() == 2
+
+
 def test_evaluate_end_to_end(shared, tmp_path, monkeypatch):
     monkeypatch.setenv("KIDL_SHARED_DIR", str(shared))
     save_idm(tmp_path / "models" / "kidl-test.pt", PARAMS["ngsim_i80"], name="kidl-test")
@@ -77,6 +93,8 @@ def test_evaluate_end_to_end(shared, tmp_path, monkeypatch):
         assert own["spacing_rmse"].iloc[0] == pytest.approx(star[d], rel=1e-3)
     splits = pd.read_csv(out / "splits" / "ngsim_i80.csv")
     assert splits["split"].value_counts().to_dict() == {"train": 6, "val": 2, "test": 2}
+    assert table["p_best"].sum() == pytest.approx(1.0)
+    assert (table["aggregated_lo"] <= table["aggregated_hi"]).all()
     md = (out / "generalization.md").read_text()
     assert "IDM*" in md and "KIDL-test" in md
 

@@ -25,6 +25,7 @@ within each group are kept). Demand scale is SUMO's ``--scale``.
 from __future__ import annotations
 
 import concurrent.futures as cf
+import contextlib
 import hashlib
 import itertools
 import json
@@ -33,11 +34,12 @@ import math
 import multiprocessing
 import os
 import shutil
+import sys
 import tomllib
 import uuid
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Iterable
+from typing import Any, Callable, Iterable, Iterator
 
 from lxml import etree
 
@@ -215,13 +217,51 @@ def _slug(value: Any) -> str:
     return "".join(c if c.isalnum() or c in ".-" else "-" for c in s)[:40]
 
 
+def _file_sha(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
+
+
+def model_fingerprint(scenario: Path, model: str) -> list[str]:
+    """Content hashes of the model files a run would load (so a run id changes when a model
+    file changes, e.g. when models/kidl.pt replaces models/idm.pt as the default).
+
+    ``model`` other than :data:`SCENARIO_MODEL` is a model path; otherwise the scenario's
+    ``kidl.model`` params are resolved as the runtime does. A missing model is recorded as
+    ``missing:<ref>`` (the run will fail and say so).
+    """
+    from .scenario import resolve_model_ref
+    if model != SCENARIO_MODEL:
+        return [_file_sha(Path(model))]
+    refs: set[str] = set()
+    try:
+        root = etree.parse(str(scenario)).getroot()
+        files = [(scenario.parent / v).resolve() for tag in ("route-files", "additional-files")
+                 for v in _sumocfg_values(root, tag)]
+        for f in files:
+            if f.is_file():
+                for prm in etree.parse(str(f)).getroot().iter("param"):
+                    if prm.get("key") == KIDL_MODEL_PARAM:
+                        refs.add(prm.get("value", "").strip())
+    except (etree.XMLSyntaxError, OSError):
+        return ["unreadable"]
+    out = []
+    for ref in sorted(refs):
+        try:
+            out.append(f"{ref}:{_file_sha(resolve_model_ref(ref, scenario.parent, ref))}")
+        except UserInputError:
+            out.append(f"missing:{ref}")
+    return out
+
+
 def expand(cfg: SweepConfig) -> list[RunSpec]:
     """The sweep's runs in grid order (scenario, model, KIDL share, vType shares, scale, seed,
     SUMO options).
 
-    Run ids are readable and stable: ``<scenario>_<model>_s<share>_x<scale>_seed<seed>_<hash>``
-    where the hash covers every setting that changes the result, so editing the TOML never
-    reuses a finished run whose settings differ.
+    Run ids are readable and stable:
+    ``<scenario>_<model>[_s<share>][_<vtype><share>]_x<scale>[_<failsafe>]_seed<seed>_<hash>``
+    where the hash covers every setting that changes the result, the content of the model
+    files included, so editing the TOML or replacing a model never reuses a finished run whose
+    settings differ.
     """
     from .scenario import resolve_model_ref
     base = cfg.base_dir
@@ -239,6 +279,7 @@ def expand(cfg: SweepConfig) -> list[RunSpec]:
     vt_names = sorted(cfg.grid.vtype_share)
     vt_values = [cfg.grid.vtype_share[k] for k in vt_names]
     out = Path(cfg.out).resolve()
+    fingerprints = {(scn, m): model_fingerprint(scn, m) for scn in scenarios for m in models}
     specs: list[RunSpec] = []
     combos = itertools.product(scenarios, models, cfg.grid.kidl_share,
                                itertools.product(*vt_values), cfg.grid.scale,
@@ -251,16 +292,17 @@ def expand(cfg: SweepConfig) -> list[RunSpec]:
             raise UserInputError(None, f"sweep {cfg.name}: vtype_share {dict(vtype_shares)} "
                                        "sums to more than 1")
         key_items = [str(scn), model, share, scale, seed, sumo_options, cfg.end, failsafe,
-                     cfg.sumo_args, cfg.fcd_period, cfg.measure.edges, cfg.measure.warmup]
+                     cfg.sumo_args, cfg.fcd_period, cfg.measure.edges, cfg.measure.warmup,
+                     fingerprints[(scn, model)]]
         if vtype_shares:  # only when used, so ids of sweeps without it stay as they were
             key_items.append(vtype_shares)
         key = json.dumps(key_items)
         h = hashlib.sha256(key.encode()).hexdigest()[:8]
         mname = "scn" if model == SCENARIO_MODEL else Path(model).stem
-        share_s = "as-is" if share is None else _slug(share)
+        share_s = "" if share is None else f"_s{_slug(share)}"
         vt_s = "".join(f"_{_slug(k)}{_slug(v)}" for k, v in vtype_shares)
         fs_s = "" if failsafe == "none" else f"_{_slug(failsafe)}"
-        run_id = (f"{_slug(scn.stem)}_{_slug(mname)}_s{share_s}{vt_s}_x{_slug(scale)}{fs_s}"
+        run_id = (f"{_slug(scn.stem)}_{_slug(mname)}{share_s}{vt_s}_x{_slug(scale)}{fs_s}"
                   f"_seed{seed}_{h}")
         specs.append(RunSpec(
             run_id=run_id, index=i, scenario=str(scn), model=model, kidl_share=share,
@@ -340,26 +382,38 @@ def _store(dist: etree._Element, members: list[etree._Element], probs: list[floa
 
 def set_vtype_shares(trees: list[etree._ElementTree], shares: dict[str, float],
                      where: str | Path) -> int:
-    """Give each named vType its share [0, 1] in every vTypeDistribution holding it; the
-    distribution's other members share the rest in their original proportions.
+    """Give each named group of vTypes its share [0, 1] in every vTypeDistribution holding it.
 
-    Raises :class:`UserInputError` when a named vType is in no distribution. Returns how many
-    distributions were changed.
+    A key is a vType id or several joined by ``+`` (``"kidl_aggressive+kidl_aggressive_hov"``):
+    the group's members present in a distribution share the group's share in their original
+    proportions; the distribution's other members share the rest likewise. Raises
+    :class:`UserInputError` when a group is in no distribution or the shares exceed 1.
+    Returns how many distributions were changed.
     """
+    groups = {key: set(key.split("+")) for key in shares}
     changed, found = 0, set()
     for t in trees:
         for dist in t.getroot().iter("vTypeDistribution"):
             ids, probs, members = _members(dist)
-            named = [i for i in ids if i in shares]
-            if not named:
+            label = ["" for _ in ids]
+            for key, g in groups.items():
+                for k, i in enumerate(ids):
+                    if i in g:
+                        label[k] = key
+            present = {lab for lab in label if lab}
+            if not present:
                 continue
-            found.update(named)
-            rest = 1.0 - sum(shares[i] for i in named)
-            others = [k for k, i in enumerate(ids) if i not in shares]
-            tot = sum(probs[k] for k in others)
-            new = [shares[i] if i in shares else
-                   rest * (probs[k] / tot if tot > 0 else 1.0 / len(others))
-                   for k, i in enumerate(ids)]
+            found.update(present)
+            rest = 1.0 - sum(shares[key] for key in present)
+            if rest < -1e-9:
+                raise UserInputError(where, f"vtype shares {shares} sum to more than 1")
+            targets = {key: shares[key] for key in present} | {"": max(rest, 0.0)}
+            new = list(probs)
+            for lab, target in targets.items():
+                idx = [k for k in range(len(ids)) if label[k] == lab]
+                tot = sum(probs[k] for k in idx)
+                for k in idx:
+                    new[k] = target * (probs[k] / tot if tot > 0 else 1.0 / len(idx))
             _store(dist, members, new)
             changed += 1
     missing = sorted(set(shares) - found)
@@ -446,23 +500,26 @@ def prepare_scenario(spec: RunSpec, run_dir: Path) -> tuple[Path, list[str]]:
         for el in root.iter(tag):
             vals = [(src_dir / v.strip()).resolve() for v in el.get("value", "").split(",")
                     if v.strip()]
-            el.set("value", ",".join(str(rewritten.get(p, p)) for p in vals))
+            # rewritten files by name (they sit beside the copy, which moves with the run
+            # folder), the others by absolute path
+            el.set("value", ",".join(rewritten[p].name if p in rewritten else str(p)
+                                     for p in vals))
     measure_add = None
     if spec.measure_edges:
         measure_add = scen_dir / "measure.add.xml"
         measure_add.write_text(
             '<additional>\n    <edgeData id="sweep_measure" file="{}" begin="{:g}" '
             'period="{:g}" excludeEmpty="false" edges="{}"/>\n</additional>\n'.format(
-                run_dir / "edgedata.xml", spec.warmup, EDGEDATA_PERIOD,
+                "../edgedata.xml", spec.warmup, EDGEDATA_PERIOD,
                 " ".join(spec.measure_edges)))
         inp = root.find("input")
         if inp is None:
             inp = etree.SubElement(root, "input")
         add = inp.find("additional-files")
         if add is None:
-            etree.SubElement(inp, "additional-files", value=str(measure_add))
+            etree.SubElement(inp, "additional-files", value=measure_add.name)
         else:
-            add.set("value", ",".join(filter(None, [add.get("value", ""), str(measure_add)])))
+            add.set("value", ",".join(filter(None, [add.get("value", ""), measure_add.name])))
     dst_cfg = scen_dir / src.name
     cfg.write(str(dst_cfg), xml_declaration=True, encoding="UTF-8")
     args = ["--tripinfo-output", str(run_dir / "tripinfo.xml"),
@@ -609,6 +666,8 @@ def execute_run(spec: RunSpec) -> dict[str, Any]:
                             "executed_pid": os.getpid()}
         if not spec.keep_fcd:
             (tmp / "fcd.parquet").unlink(missing_ok=True)
+        # paths inside the summary name the folder the run will have once renamed
+        summary = json.loads(json.dumps(summary, default=str).replace(str(tmp), str(final)))
         _write_json_atomic(tmp / "summary.json", summary)
     except Exception as exc:  # recorded and reported; the sweep goes on with the other runs
         log.warning("run %s failed: %s", spec.run_id, exc)
@@ -651,6 +710,35 @@ def local_executor(specs: list[RunSpec], jobs: int,
                          "error": f"worker process died: {exc}"})
 
 
+RAY_LOCAL_ONLY_ENV = "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"
+"""Ray setting that, when "0", keeps a local Ray on the loopback address (read at import)."""
+
+
+@contextlib.contextmanager
+def _ray_loopback_only() -> Iterator[None]:
+    """Make a local Ray instance bind 127.0.0.1 only (DESIGN: servers listen on 127.0.0.1).
+
+    Ray replaces a node address of 127.0.0.1 by a reachable one, and its servers listen on all
+    interfaces, unless ``RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0``; Ray reads that when imported, so
+    an already-imported Ray gets the same value set on its constants module. Both are restored
+    on exit. A value the user set in the environment is respected.
+    """
+    if RAY_LOCAL_ONLY_ENV in os.environ:
+        yield
+        return
+    os.environ[RAY_LOCAL_ONLY_ENV] = "0"
+    consts = sys.modules.get("ray._private.ray_constants")
+    old = getattr(consts, "ENABLE_RAY_CLUSTER", None)
+    if consts is not None:
+        consts.ENABLE_RAY_CLUSTER = False
+    try:
+        yield
+    finally:
+        del os.environ[RAY_LOCAL_ONLY_ENV]
+        if consts is not None:
+            consts.ENABLE_RAY_CLUSTER = old
+
+
 def ray_executor(address: str | None = None) -> Executor:
     """An executor running each spec as a Ray task (one fresh worker process per task).
 
@@ -670,8 +758,10 @@ def ray_executor(address: str | None = None) -> Executor:
             if address:
                 ray.init(address=address, log_to_driver=False)
             else:
-                ray.init(num_cpus=max(1, jobs), include_dashboard=False, log_to_driver=False,
-                         _node_ip_address="127.0.0.1")
+                # "local": a new instance even when `ray start` left one registered here
+                with _ray_loopback_only():
+                    ray.init(address="local", num_cpus=max(1, jobs), include_dashboard=False,
+                             log_to_driver=False, _node_ip_address="127.0.0.1")
             started_here = True
         try:
             task = ray.remote(num_cpus=1, max_calls=1)(execute_run)

@@ -112,7 +112,8 @@ def _fmt(mean: float, std: float) -> str:
 def _label(row: pd.Series, keys: list[str]) -> str:
     parts = [Path(str(row["scenario"])).stem]
     if "model" in keys:
-        parts.append(Path(str(row["model"])).stem)
+        m = str(row["model"])
+        parts.append("scenario's models" if m == "scenario" else Path(m).stem)
     if "scale" in keys and float(row["scale"]) != 1.0:
         parts.append(f"scale {row['scale']:g}")
     if "failsafe" in keys and row["failsafe"] != "none":
@@ -145,8 +146,12 @@ def whatif_report(sweep_dir: str | Path, out: str | Path | None = None,
     agg.to_csv(table, index=False)
 
     metrics = [(m, n) for m, n in METRICS if m in df.columns and df[m].notna().any()]
-    fig, axes = plt.subplots(1, len(metrics), figsize=(4.0 * len(metrics), 3.6), squeeze=False)
-    axes = axes[0]
+    ncols = min(3, len(metrics))
+    nrows = -(-len(metrics) // ncols)
+    fig, grid = plt.subplots(nrows, ncols, figsize=(4.6 * ncols, 3.5 * nrows), squeeze=False)
+    axes = list(grid.ravel())
+    for ax in axes[len(metrics):]:
+        ax.set_visible(False)
     lines = [f"# What-if report: {sweep_dir.name}", "",
              f"{len(df)} completed runs; values are mean ± std over seeds (n = runs per row). "
              "Throughput: vehicles per hour leaving the study segment after the warm-up (or "

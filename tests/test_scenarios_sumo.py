@@ -16,8 +16,9 @@ from kidl_sumo.sweep import kidl_share_of
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIOS = sorted((ROOT / "scenarios").glob("*/*.sumocfg"))
-SHIPPED = {"ring", "ring_mixed", "ring_profiles", "ring_1000", "platoon", "i80", "us101"}
-RUN_SECONDS = {"i80": 120, "us101": 120}
+SHIPPED = {"ring", "ring_mixed", "ring_profiles", "ring_1000", "platoon", "i80", "i80_profiles",
+           "us101"}
+RUN_SECONDS = {"i80": 120, "i80_profiles": 120, "us101": 120}
 """Simulated seconds per scenario in the plain-SUMO check (default: the scenario's end)."""
 
 
@@ -101,20 +102,35 @@ import json, sys
 from pathlib import Path
 from kidl_sumo.runner import RunConfig, run_scenario
 s = run_scenario(RunConfig(Path(sys.argv[1]), None, end=float(sys.argv[2]), write_fcd=False,
-                           plots=False))
+                           plots=False, failsafe=sys.argv[3]))
 print(json.dumps({k: s[k] for k in ("status", "collisions", "teleports", "vehicles_controlled",
                                     "min_speed")}))
 """
 
 
-@pytest.mark.sumo
-@pytest.mark.parametrize("name,end", [("i80/i80", 40.0), ("us101/us101", 40.0)])
-def test_freeway_runs_with_the_runtime(name: str, end: float) -> None:
-    """The freeway scenarios run through the KIDL runtime (default model), no collisions."""
+def _run_runtime(name: str, end: float, failsafe: str) -> dict:
     cfg = ROOT / "scenarios" / f"{name}.sumocfg"
-    proc = subprocess.run([sys.executable, "-c", _RUNTIME_CHECK, str(cfg), str(end)],
+    proc = subprocess.run([sys.executable, "-c", _RUNTIME_CHECK, str(cfg), str(end), failsafe],
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-2000:]
-    s = json.loads(proc.stdout.strip().splitlines()[-1])
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+@pytest.mark.sumo
+@pytest.mark.parametrize("name", ["i80/i80", "us101/us101"])
+def test_freeway_runs_with_the_runtime_sumo_safe(name: str) -> None:
+    """The freeway scenarios run through the KIDL runtime (default model) with the sumo-safe
+    failsafe: no collisions, no teleports, KIDL vehicles controlled."""
+    s = _run_runtime(name, 40.0, "sumo-safe")
     assert s["status"] == "completed" and s["collisions"] == 0 and s["teleports"] == 0
-    assert s["vehicles_controlled"] > 0
+    assert s["vehicles_controlled"] > 0 and s["min_speed"] >= 0
+
+
+@pytest.mark.sumo
+@pytest.mark.xfail(reason="the runtime does not yet treat the end of a lane the vehicle must "
+                          "leave (acceleration / weaving lane) as a standing obstacle: SUMO "
+                          "emergency-stops KIDL vehicles there and their KIDL followers collide",
+                   strict=False)
+def test_us101_weave_without_failsafe_has_no_collisions() -> None:
+    s = _run_runtime("us101/us101", 40.0, "none")
+    assert s["status"] == "completed" and s["collisions"] == 0

@@ -42,6 +42,9 @@ jobs = 1
 scenario = ["{RING_MIXED}"]
 kidl_share = {shares}
 seed = {seeds}
+
+[measure]
+edges = ["ring_230_0", "ring_230_1"]
 """)
 
 
@@ -68,6 +71,25 @@ warmup = 5
     assert len({s.run_id for s in specs}) == len(specs)
     assert specs == expand(load_sweep(tmp_path / "s.toml"))  # stable ids
     assert specs[0].sumo_options == (("lanechange.duration", "0"),)
+    assert {s.failsafe for s in specs} == {"none"}
+
+
+def test_run_id_follows_the_model_file_content(tmp_path: Path) -> None:
+    model = tmp_path / "m.pt"
+    model.write_bytes(b"one")
+    toml = _toml(tmp_path, f'[grid]\nscenario = ["{RING_MIXED}"]\nmodel = ["m.pt"]\n')
+    first = expand(load_sweep(toml))[0].run_id
+    assert expand(load_sweep(toml))[0].run_id == first
+    model.write_bytes(b"two")
+    assert expand(load_sweep(toml))[0].run_id != first
+
+
+def test_failsafe_grid(tmp_path: Path) -> None:
+    cfg = load_sweep(_toml(tmp_path, f'[grid]\nscenario = ["{RING_MIXED}"]\n'
+                                     'failsafe = ["none", "sumo-safe"]\n'))
+    specs = expand(cfg)
+    assert [s.failsafe for s in specs] == ["none", "sumo-safe"]
+    assert "sumo-safe" in specs[1].run_id and specs[1].params()["failsafe"] == "sumo-safe"
 
 
 @pytest.mark.parametrize("body,rule", [
@@ -75,6 +97,7 @@ warmup = 5
     (f'[grid]\nscenario = ["{RING_MIXED}"]\nkidl_share = [1.5]\n', "outside [0, 1]"),
     (f'[grid]\nscenario = ["{RING_MIXED}"]\nshare = [0.5]\n', "unknown [grid]"),
     ("[sweeep]\n", "unknown table"),
+    (f'[grid]\nscenario = ["{RING_MIXED}"]\nfailsafe = ["maybe"]\n', "not one of"),
     ("[grid\n", "malformed TOML"),
 ])
 def test_bad_sweep_files(tmp_path: Path, body: str, rule: str) -> None:
@@ -203,6 +226,7 @@ def test_sweep_killed_midway_resumes_every_run_exactly_once(tmp_path: Path) -> N
     ids = [s.run_id for s in expand(load_sweep(toml))]
     assert sorted(df["run_id"]) == sorted(ids)  # every run, exactly once
     assert (df["status"] == "completed").all()
+    assert df["segment_left"].notna().all()  # the edgeData output was written and read
     after = _finished(out)
     assert sorted(after) == sorted(ids)
     for rid, info in before.items():  # finished runs were not run again
@@ -245,6 +269,13 @@ def test_whatif_on_a_non_sweep_folder(tmp_path: Path, capsys: pytest.CaptureFixt
 COMPARED = ["run_id", "kidl_share", "seed", "status", "steps", "vehicles_total",
             "vehicles_controlled", "collisions", "teleports", "mean_speed", "speed_std",
             "min_gap", "throughput_vph"]
+
+
+def test_ray_missing_is_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> None:
+    from kidl_sumo.sweep import ray_executor
+    monkeypatch.setitem(sys.modules, "ray", None)  # import ray -> ImportError
+    with pytest.raises(UserInputError, match=r"pip install 'kidl-sumo\[ray\]'"):
+        ray_executor(None)
 
 
 @pytest.mark.slow

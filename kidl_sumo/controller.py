@@ -60,6 +60,20 @@ def model_inputs(model: CarFollowingModel, v: np.ndarray, gap: np.ndarray,
     return np.column_stack([v, s, dv])
 
 
+def apply_lane_ends(gap: np.ndarray, v_leader: np.ndarray, lane_end: np.ndarray,
+                    sight: float) -> int:
+    """Treat a lane end the vehicle must leave as a standing leader (in place).
+
+    Where ``lane_end`` [m] is finite, within ``sight`` [m] (the model's gap domain) and closer
+    than the real leader, the gap becomes that distance and the leader speed 0. Returns how
+    many vehicles see a lane end this step.
+    """
+    use = np.isfinite(lane_end) & (lane_end <= sight) & (np.isnan(gap) | (lane_end < gap))
+    gap[use] = lane_end[use]
+    v_leader[use] = 0.0
+    return int(use.sum())
+
+
 def compute_step(model: CarFollowingModel, v: np.ndarray, gap: np.ndarray,
                  v_leader: np.ndarray, accel_max: np.ndarray, decel_max: np.ndarray,
                  max_speed: np.ndarray, dt: float) -> StepCommand:

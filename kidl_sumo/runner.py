@@ -26,7 +26,7 @@ from typing import Any, Callable
 
 import numpy as np
 
-from .controller import Failsafe, compute_step, count_interventions
+from .controller import Failsafe, apply_lane_ends, compute_step, count_interventions
 from .errors import UserInputError
 from .model import CarFollowingModel, load_model
 from .scenario import KIDL_FAILSAFE_PARAM, KIDL_MODEL_PARAM, check_sumocfg, resolve_model_ref
@@ -176,6 +176,7 @@ class _Stats:
         self.interventions = 0
         self.teleports = 0
         self.speed_resyncs = 0
+        self.lane_end_stops = 0  # vehicle-steps where a lane end acted as a standing leader
         self.vehicle_steps = 0  # controlled vehicle-steps
         self.safe_vehicle_steps = 0  # of which under the sumo-safe failsafe
         self.departed = 0
@@ -257,6 +258,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
         failsafe_of = {t: forced_failsafe or _type_failsafe(sim, cfg, t) for t in by_type}
         summary["failsafes"] = {t: f.value for t, f in failsafe_of.items()}
         safe_vids: set[str] = set()
+        lane_end_zone = sim.lane_end_zone() if by_type else frozenset()
         groups = list({id(g): g for g in by_type.values()}.values())
         summary["model"] = ", ".join(sorted({str(g.path) for g in groups})) or None
         summary["models"] = {t: {"path": str(g.path), "name": g.model.name,
@@ -286,6 +288,13 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                 b = g.bounds_array()
                 stats.vehicle_steps += len(g.vids)
                 st = sim.read_leader_states(g.vids, b[:, 2])
+                if lane_end_zone:
+                    ends = np.full(len(g.vids), np.nan)
+                    for i, lane in enumerate(sim.lanes(g.vids)):
+                        if lane in lane_end_zone:
+                            ends[i] = sim.lane_end_distance(g.vids[i])
+                    stats.lane_end_stops += apply_lane_ends(st.gap, st.leader_speed, ends,
+                                                            g.model.domain.s[1])
                 cmd = compute_step(g.model, st.speed, st.gap, st.leader_speed,
                                    accel_max=b[:, 0], decel_max=b[:, 1], max_speed=b[:, 3],
                                    dt=dt)
@@ -405,6 +414,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
             "negative_speeds": bool(stats.speed_n and stats.min_speed < 0),
             "min_gap": stats.min_gap if math.isfinite(stats.min_gap) else None,
             "clamped_inputs": stats.clamped,
+            "lane_end_vehicle_steps": stats.lane_end_stops,
             "failsafe_interventions": stats.interventions,
             "failsafe_intervention_share": (stats.interventions / stats.safe_vehicle_steps
                                             if stats.safe_vehicle_steps else 0.0),

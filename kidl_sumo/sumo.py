@@ -382,3 +382,57 @@ class SumoSession:
             return str(lib.simulation.getVersion()[1])
         except Exception:  # getVersion needs a running simulation in some builds
             return "unknown"
+
+    # -- lane ends ---------------------------------------------------------------------------
+    def lane_end_zone(self, lookback: float = 300.0) -> frozenset[str]:
+        """Lanes (internal ones included) within ``lookback`` [m] upstream of a lane that does
+        not reach every successor edge of its edge (lane drops, acceleration lanes, lanes that
+        must be left to take an exit). Vehicles there may need to stop at a lane end."""
+        lane_api, edge_api = self.libsumo.lane, self.libsumo.edge
+        lanes = [ln for ln in lane_api.getIDList()]
+        links = {ln: lane_api.getLinks(ln) for ln in lanes if not ln.startswith(":")}
+        edge_of = {ln: lane_api.getEdgeID(ln) for ln in lanes}
+        reach: dict[str, set[str]] = {}
+        for ln, lk in links.items():
+            reach.setdefault(edge_of[ln], set()).update(edge_of[t[0]] for t in lk)
+        restricted = [ln for ln, lk in links.items()
+                      if {edge_of[t[0]] for t in lk} != reach.get(edge_of[ln], set())
+                      and edge_api.getLaneNumber(edge_of[ln]) > 1]
+        upstream: dict[str, list[tuple[str, float]]] = {}
+        for ln, lk in links.items():
+            for t in lk:
+                to, via = t[0], t[4]
+                if via:
+                    upstream.setdefault(via, []).append((ln, lane_api.getLength(ln)))
+                    upstream.setdefault(to, []).append((via, lane_api.getLength(via)))
+                else:
+                    upstream.setdefault(to, []).append((ln, lane_api.getLength(ln)))
+        zone: dict[str, float] = {}
+        stack = [(ln, 0.0) for ln in restricted]
+        while stack:
+            ln, dist = stack.pop()
+            if ln in zone and zone[ln] <= dist:
+                continue
+            zone[ln] = dist
+            for up, length in upstream.get(ln, []):
+                if dist + length <= lookback:
+                    stack.append((up, dist + length))
+        return frozenset(zone)
+
+    def lanes(self, vids: Sequence[str]) -> list[str]:
+        get_lane = self.libsumo.vehicle.getLaneID
+        return [get_lane(v) for v in vids]
+
+    def lane_end_distance(self, vid: str) -> float:
+        """Distance [m] from the front bumper to the end of the current lane when the vehicle
+        must leave that lane to follow its route (shorter than the best lane), else nan."""
+        veh = self.libsumo.vehicle
+        lane = veh.getLaneID(vid)
+        best = veh.getBestLanes(vid)
+        own = next((b for b in best if b[0] == lane), None)
+        if own is None or not best:
+            return float("nan")
+        longest = max(b[1] for b in best)
+        if own[4] and own[1] >= longest - 1.0:
+            return float("nan")
+        return max(0.0, own[1] - veh.getLanePosition(vid))

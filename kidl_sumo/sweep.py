@@ -44,13 +44,14 @@ from typing import Any, Callable, Iterable, Iterator
 from lxml import etree
 
 from .errors import UserInputError
+from .scenario import KIDL_MODEL_PARAM
 
 log = logging.getLogger(__name__)
 
+SCENARIO_FAILSAFE = "scenario"
+"""Failsafe value meaning: as each KIDL vType's ``kidl.failsafe`` param says (default none)."""
 SCENARIO_MODEL = "scenario"
 """Grid value for ``model`` meaning: keep each vType's own ``kidl.model``."""
-KIDL_MODEL_PARAM = "kidl.model"
-"""vType param marking a KIDL type (same key as the runtime's)."""
 RESULTS_FILE = "results.parquet"
 """Name of the results table in a sweep folder."""
 RUNS_DIR = "runs"
@@ -99,7 +100,7 @@ class SweepConfig:
     grid: GridConfig
     out: Path = Path("runs/sweep")  # sweep folder; in TOML relative to the TOML's folder
     end: float | None = None  # [s]; None: each scenario's own end
-    failsafe: str = "none"
+    failsafe: str = "scenario"  # "scenario": each vType's kidl.failsafe param; none; sumo-safe
     sumo_args: list[str] = field(default_factory=list)  # fixed extra SUMO options
     keep_fcd: bool = False  # keep fcd.parquet in each run folder
     fcd_period: float = 1.0  # [s] sampling period of the speed statistics
@@ -184,7 +185,7 @@ def load_sweep(path: str | Path) -> SweepConfig:
             name=str(sw.pop("name", path.stem)), grid=grid,
             out=path.resolve().parent / str(sw.pop("out", f"runs/sweeps/{path.stem}")),
             end=None if sw.get("end") is None else float(sw.pop("end")),
-            failsafe=str(sw.pop("failsafe", "none")),
+            failsafe=str(sw.pop("failsafe", SCENARIO_FAILSAFE)),
             sumo_args=[str(a) for a in _as_list(sw.pop("sumo_args", []))],
             keep_fcd=bool(sw.pop("keep_fcd", False)),
             fcd_period=float(sw.pop("fcd_period", 1.0)),
@@ -205,8 +206,9 @@ def load_sweep(path: str | Path) -> SweepConfig:
         if s is not None and not 0.0 <= s <= 1.0:
             raise UserInputError(path, f"share {s} is outside [0, 1]")
     for f in grid.failsafe + [cfg.failsafe]:
-        if f not in ("none", "sumo-safe"):
-            raise UserInputError(path, f"failsafe {f!r} is not one of none, sumo-safe")
+        if f not in ("none", "sumo-safe", SCENARIO_FAILSAFE):
+            raise UserInputError(path, f"failsafe {f!r} is not one of none, sumo-safe, "
+                                       f"{SCENARIO_FAILSAFE}")
     if any(x <= 0 for x in grid.scale):
         raise UserInputError(path, "scale values must be positive")
     return cfg
@@ -301,7 +303,7 @@ def expand(cfg: SweepConfig) -> list[RunSpec]:
         mname = "scn" if model == SCENARIO_MODEL else Path(model).stem
         share_s = "" if share is None else f"_s{_slug(share)}"
         vt_s = "".join(f"_{_slug(k)}{_slug(v)}" for k, v in vtype_shares)
-        fs_s = "" if failsafe == "none" else f"_{_slug(failsafe)}"
+        fs_s = "" if failsafe in ("none", SCENARIO_FAILSAFE) else f"_{_slug(failsafe)}"
         run_id = (f"{_slug(scn.stem)}_{_slug(mname)}{share_s}{vt_s}_x{_slug(scale)}{fs_s}"
                   f"_seed{seed}_{h}")
         specs.append(RunSpec(
@@ -659,7 +661,8 @@ def execute_run(spec: RunSpec) -> dict[str, Any]:
         sumocfg, args = prepare_scenario(spec, tmp)
         summary = run_scenario(RunConfig(
             sumocfg=sumocfg, out=tmp, model=None if spec.model == SCENARIO_MODEL
-            else Path(spec.model), end=spec.end, seed=spec.seed, failsafe=spec.failsafe,
+            else Path(spec.model), end=spec.end, seed=spec.seed,
+            failsafe=None if spec.failsafe == SCENARIO_FAILSAFE else spec.failsafe,
             sumo_args=args, progress=False, write_fcd=True, fcd_period=spec.fcd_period,
             plots=spec.plots))
         summary["sweep"] = {**spec.params(), **measures(spec, tmp, float(summary["sim_seconds"])),

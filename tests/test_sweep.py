@@ -71,7 +71,7 @@ warmup = 5
     assert len({s.run_id for s in specs}) == len(specs)
     assert specs == expand(load_sweep(tmp_path / "s.toml"))  # stable ids
     assert specs[0].sumo_options == (("lanechange.duration", "0"),)
-    assert {s.failsafe for s in specs} == {"none"}
+    assert {s.failsafe for s in specs} == {"scenario"}  # each vType's kidl.failsafe
 
 
 def test_run_id_follows_the_model_file_content(tmp_path: Path) -> None:

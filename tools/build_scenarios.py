@@ -12,7 +12,7 @@ Vehicle types (all lengths in m, speeds in m/s, accelerations in m/s^2):
   and their ``_hov`` variants) carry
   ``<param key="kidl.model" value="..."/>``; length 5, minGap 2. ``accel`` 2.6 / ``decel`` 4.5
   are the bounds the runtime clips the model's acceleration to (SUMO's passenger defaults);
-  ``emergencyDecel`` 9. Their SUMO car-following model (IDM, tau 1.5) only matters for SUMO's
+  ``emergencyDecel`` 9. On the rings their SUMO model (IDM, tau 1.5) only matters for SUMO's
   own insertion checks and the ``sumo-safe`` failsafe.
 * SUMO's IDM types (``idm``, ``idm_hov``): ``carFollowModel="IDM"`` with the parameters of
   ``models/idm.pt`` (v0 30, T 1.5, s0 2, a 1.0, b 1.5, delta 4), length 5.
@@ -49,6 +49,14 @@ KIDL_TYPE_ATTRS = (f'length="{VEH_LENGTH:g}" minGap="{MIN_GAP:g}" maxSpeed="{IDM
                    f'accel="2.6" decel="4.5" emergencyDecel="9" carFollowModel="IDM" '
                    f'tau="{IDM_T:g}" delta="{IDM_DELTA:g}" speedFactor="1" speedDev="0"')
 """Attributes shared by the KIDL vTypes (accel/decel are the runtime's clip bounds)."""
+FREEWAY_KIDL_TYPE_ATTRS = (f'length="{VEH_LENGTH:g}" minGap="{MIN_GAP:g}" '
+                           f'maxSpeed="{IDM_V0:g}" accel="2.6" decel="4.5" emergencyDecel="9" '
+                           f'carFollowModel="Krauss" sigma="0" tau="1" speedFactor="1" '
+                           f'speedDev="0"')
+"""KIDL vTypes on the freeways: SUMO's model is Krauss (sigma 0, tau 1 s), whose safe speed is a
+pure collision bound, so the ``sumo-safe`` failsafe (set by a ``kidl.failsafe`` param) steps in
+only when a command is unsafe (measured on US-101: 0.7 % of vehicle-steps), not whenever IDM
+would drive slower (32 % with an IDM vType)."""
 
 
 def idm_type_attrs(speed_dev: float) -> str:
@@ -59,12 +67,20 @@ def idm_type_attrs(speed_dev: float) -> str:
 
 
 def kidl_type(tid: str, model: str = "default", vclass: str = "passenger",
-              color: str = "1,0,0", probability: float | None = None) -> str:
-    """A KIDL vType element driven by ``model`` (see the runtime's model-name rules)."""
+              color: str = "1,0,0", probability: float | None = None,
+              freeway: bool = False) -> str:
+    """A KIDL vType element driven by ``model`` (see the runtime's model-name rules).
+
+    ``freeway``: Krauss as SUMO's model and the ``sumo-safe`` failsafe (lane changes and merges
+    with SUMO's own drivers need a safety net a car-following model alone does not give)."""
     prob = f' probability="{probability:g}"' if probability is not None else ""
-    return (f'        <vType id="{tid}" vClass="{vclass}" {KIDL_TYPE_ATTRS} color="{color}"'
+    attrs = FREEWAY_KIDL_TYPE_ATTRS if freeway else KIDL_TYPE_ATTRS
+    failsafe = ('            <param key="kidl.failsafe" value="sumo-safe"/>\n'
+                if freeway else "")
+    return (f'        <vType id="{tid}" vClass="{vclass}" {attrs} color="{color}"'
             f'{prob}>\n'
             f'            <param key="kidl.model" value="{model}"/>\n'
+            f'{failsafe}'
             f'        </vType>')
 
 
@@ -201,7 +217,8 @@ def freeway_types(kidl_share: float) -> str:
     out = []
     for dist, vclass, suffix in (("mix", "passenger", ""), ("mix_hov", "hov", "_hov")):
         out.append(f'    <vTypeDistribution id="{dist}">')
-        out.append(kidl_type(f"kidl{suffix}", vclass=vclass, probability=kidl_share))
+        out.append(kidl_type(f"kidl{suffix}", vclass=vclass, probability=kidl_share,
+                             freeway=True))
         out.append(idm_type(f"idm{suffix}", vclass=vclass, speed_dev=0.1,
                             probability=1.0 - kidl_share))
         out.append("    </vTypeDistribution>")
@@ -219,7 +236,7 @@ def profile_types() -> str:
     for dist, vclass, suffix in (("mix", "passenger", ""), ("mix_hov", "hov", "_hov")):
         out.append(f'    <vTypeDistribution id="{dist}">')
         out += [kidl_type(f"{tid}{suffix}", model, vclass=vclass, color=color,
-                          probability=1 / 3) for tid, model, color in PROFILES]
+                          probability=1 / 3, freeway=True) for tid, model, color in PROFILES]
         out.append("    </vTypeDistribution>")
     return "\n".join(out)
 

@@ -54,6 +54,7 @@ def small_config(variant: str, steps: int = 300, **loss: object) -> FitConfig:
         "student": {"hidden": [32, 32]},
         "loss": {"mon_domain_points": 512, "eq_n_v": 21, **loss},
         "train": {"max_steps": steps, "warmup_steps": steps // 3, "min_steps": steps,
+                  "stab_ramp_steps": steps // 3,
                   "eval_every": 25, "threads": 1, "lr": 5e-3},
         "stability": {"n_v": 41, "n_mono": 21},
         "val_domain_points": 512,

@@ -1,0 +1,177 @@
+"""``kidl-train fit | stability | sweep-theta``: distil the student, check and tune its stability.
+
+Also runnable alone as ``python -m kidl_train.cli_fit`` (same subcommands).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from pathlib import Path
+from typing import Any
+
+from kidl_train.cli import UserError
+
+log = logging.getLogger(__name__)
+
+
+def _config(args: argparse.Namespace, **overrides: Any) -> Any:
+    from kidl_train.fit import load_config
+
+    try:
+        return load_config(args.config, seed=args.seed, **overrides)
+    except (TypeError, ValueError) as exc:
+        raise UserError(f"bad fit config: {exc}") from exc
+
+
+def cmd_fit(args: argparse.Namespace) -> int:
+    """Fit one variant and export the model file."""
+    from kidl_train.fit import fit_files
+
+    cfg = _config(args, variant=args.variant)
+    if args.threads is not None:
+        cfg.train.threads = args.threads
+    res = fit_files(args.labels, cfg, args.out, extra_labels=args.extra_labels,
+                    style=args.style, progress=not args.no_progress, name=args.name)
+    m, st = res.metrics, res.stability
+    mm = st.get("min_string_margin")
+    print(f"wrote {args.out}: variant {cfg.variant}, test WMAPE {m.get('test_wmape', float('nan')):.3f}"
+          f" (vs voted labels, {m.get('test', 0)} scenarios), monotonicity violations "
+          f"{100 * st['monotonicity_violation_share']:.2f}% of {st['monotonicity_grid_points']} "
+          f"grid points, min string margin "
+          f"{'n/a' if mm is None else f'{mm:+.4f}'} 1/s^2; {m['verdict']}; "
+          f"{m['train_seconds']:.1f} s")
+    return 0
+
+
+def cmd_stability(args: argparse.Namespace) -> int:
+    """Stability report and PNGs of a model file."""
+    from kidl_sumo.model import load_model
+    from kidl_train.stability import StabilityConfig, stability_report, verdict
+    from kidl_train.stability_plots import plot_stability
+
+    model = load_model(args.model)
+    cfg = StabilityConfig(n_v=args.n_v, n_mono=args.n_mono)
+    rep = stability_report(model.module, model.domain, cfg)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    name = Path(args.model).stem
+    (out / f"{name}_stability.json").write_text(json.dumps(rep, indent=1))
+    pngs = plot_stability(rep, out, name)
+    mm = rep.get("min_string_margin")
+    print(f"{args.model}: {verdict(rep)}; monotonicity violations "
+          f"{100 * rep['monotonicity_violation_share']:.3f}% of {rep['monotonicity_grid_points']}; "
+          f"{len(rep['equilibria'])} equilibria, min string margin "
+          f"{'n/a' if mm is None else f'{mm:+.4f}'} 1/s^2 at v_e = {rep.get('v_min_string_margin')}"
+          f" m/s")
+    print("wrote " + ", ".join(str(p) for p in [out / f"{name}_stability.json", *pngs]))
+    return 0
+
+
+def _parse_thetas(text: str) -> list[float]:
+    try:
+        vals = [float(t) for t in text.split(",") if t.strip()]
+    except ValueError as exc:
+        raise UserError(f"--thetas needs comma-separated numbers: {exc}") from exc
+    if not vals or min(vals) < 0:
+        raise UserError("--thetas needs at least one weight >= 0")
+    return sorted(vals)
+
+
+def cmd_sweep_theta(args: argparse.Namespace) -> int:
+    """Fit the kidl variant for each theta_str; error and min string margin per weight."""
+    from kidl_train.fit import fit_samples, load_samples
+    from kidl_train.stability_plots import plot_theta_sweep
+
+    thetas = _parse_thetas(args.thetas)
+    samples = load_samples(args.labels, args.style)
+    extra = load_samples(args.extra_labels, args.style) if args.extra_labels else None
+    rows = []
+    for th in thetas:
+        cfg = _config(args, variant="kidl")
+        cfg.loss.theta_str = th
+        if args.threads is not None:
+            cfg.train.threads = args.threads
+        res = fit_samples(samples, cfg, extra, progress=not args.no_progress)
+        st = res.stability
+        rows.append({"theta_str": th, "test_wmape": res.metrics.get("test_wmape"),
+                     "test_mse": res.metrics.get("test_mse"),
+                     "min_string_margin": st.get("min_string_margin"),
+                     "string_stable": bool(st.get("string_stable")),
+                     "string_stable_share": st.get("string_stable_share"),
+                     "monotonicity_violation_share": st["monotonicity_violation_share"],
+                     "train_seconds": res.metrics.get("train_seconds")})
+        r = rows[-1]
+        mm = r["min_string_margin"]
+        print(f"theta_str {th:g}: test WMAPE {r['test_wmape']:.3f}, min string margin "
+              f"{'n/a' if mm is None else f'{mm:+.4f}'}, string stable {r['string_stable']}, "
+              f"monotonicity violations {100 * r['monotonicity_violation_share']:.2f}%",
+              flush=True)
+    stable = [r["theta_str"] for r in rows if r["string_stable"]
+              and r["monotonicity_violation_share"] == 0.0]
+    chosen = min(stable) if stable else None
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    seed = _config(args, variant="kidl").seed
+    summary = {"labels": Path(args.labels).name,
+               "extra_labels": Path(args.extra_labels).name if args.extra_labels else None,
+               "seed": seed, "config": args.config, "rows": rows, "chosen_theta_str": chosen,
+               "rule": "smallest theta_str whose model is string stable at every equilibrium "
+                       "and monotone on the grid"}
+    (out / "theta_sweep.json").write_text(json.dumps(summary, indent=1))
+    png = plot_theta_sweep([r["theta_str"] for r in rows], [r["test_wmape"] for r in rows],
+                           [r["min_string_margin"] for r in rows], out / "theta_sweep.png",
+                           chosen)
+    print(f"chosen theta_str: {chosen if chosen is not None else 'none (no weight was stable)'}"
+          f"; wrote {out / 'theta_sweep.json'}, {png}")
+    return 0
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--config", default=None, help="TOML file with FitConfig fields")
+    p.add_argument("--seed", type=int, default=None, help="split/initialisation seed (default 0)")
+    p.add_argument("--style", default=None, help="keep only samples of this driver style")
+    p.add_argument("--extra-labels", default=None,
+                   help="extra label set added to training/validation (e.g. the uniform set)")
+    p.add_argument("--threads", type=int, default=None, help="torch threads (default 1)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def register(subparsers: Any) -> None:
+    """Add ``fit``, ``stability`` and ``sweep-theta`` to the ``kidl-train`` parser."""
+    from kidl_train.fit import VARIANTS
+
+    p = subparsers.add_parser("fit", help="distil a student variant from LLM labels")
+    p.add_argument("--variant", choices=VARIANTS, default="kidl")
+    p.add_argument("--labels", required=True, help="recorded label set or label cache (.jsonl[.gz])")
+    p.add_argument("--out", required=True, help="model file to write (.pt)")
+    p.add_argument("--name", default=None, help="model name in the card (default: file stem)")
+    _common(p)
+    p.set_defaults(func=cmd_fit)
+
+    p = subparsers.add_parser("stability", help="stability report + PNGs of a model file")
+    p.add_argument("model", help="model file (.pt)")
+    p.add_argument("--out", required=True, help="directory for the JSON report and PNGs")
+    p.add_argument("--n-v", type=int, default=81, help="equilibrium speeds checked")
+    p.add_argument("--n-mono", type=int, default=41, help="monotonicity grid points per axis")
+    p.set_defaults(func=cmd_stability)
+
+    p = subparsers.add_parser("sweep-theta", help="error and string margin against theta_str")
+    p.add_argument("--labels", required=True)
+    p.add_argument("--thetas", default="0,0.1,0.3,0.6,0.9,1.5,3",
+                   help="comma-separated theta_str values")
+    p.add_argument("--out", default="reports/theta_sweep", help="directory for JSON and PNG")
+    _common(p)
+    p.set_defaults(func=cmd_sweep_theta)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point for ``python -m kidl_train.cli_fit``."""
+    from kidl_train.cli import main as cli_main
+
+    return cli_main(argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,472 @@
+"""Fit the KIDL student variants to LLM labels and export them as contract model files.
+
+Variants (paper, "CFMs for comparison"):
+
+========  =====================================  ==========  ==========
+variant   training rows                          C_mon       C_str
+========  =====================================  ==========  ==========
+basic     every valid sample of a scenario       no          no
+random    one random valid sample per scenario   no          no
+consist   the majority vote per scenario         no          no
+mono      the majority vote                      yes         no
+kidl      the majority vote                      yes         yes
+========  =====================================  ==========  ==========
+
+Scenarios are split 80/10/10 (seeded) into train/validation/test before the rows are chosen,
+so no scenario's samples leak across splits. Validation and test always compare against the
+voted labels. Early stopping keeps the state with the lowest validation objective
+(validation MSE plus the variant's stability terms on fixed points); the test WMAPE is
+``sum |a_hat - a_vote| / sum |a_vote|`` over the test scenarios.
+"""
+from __future__ import annotations
+
+import copy
+import logging
+import math
+import time
+import tomllib
+from dataclasses import asdict, dataclass, field, fields, is_dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import torch
+from tqdm import tqdm
+
+from kidl_sumo.model import Domain, save_model
+
+from .losses import LossConfig, kidl_loss, string_penalty, uniform_domain_points, wmape
+from .stability import StabilityConfig, stability_report, verdict
+from .student import StudentConfig, StudentMLP, n_parameters
+
+log = logging.getLogger(__name__)
+
+VARIANTS = ("basic", "random", "consist", "mono", "kidl")
+"""Training variants, from the plainest to the full KIDL model."""
+_ROWS = {"basic": "all", "random": "one", "consist": "vote", "mono": "vote", "kidl": "vote"}
+_USE_MON = {"basic": False, "random": False, "consist": False, "mono": True, "kidl": True}
+_USE_STR = {"basic": False, "random": False, "consist": False, "mono": False, "kidl": True}
+
+
+@dataclass
+class TrainConfig:
+    """Optimiser and early stopping (full-batch Adam by default)."""
+
+    lr: float = 3e-3  # Adam learning rate
+    lr_final_factor: float = 0.1  # cosine decay to lr * this at max_steps
+    weight_decay: float = 0.0
+    max_steps: int = 2000  # optimiser steps
+    batch_size: int = 0  # rows per step; 0 = full batch
+    eval_every: int = 25  # steps between validation checks
+    patience: int = 16  # validation checks without improvement before stopping
+    min_steps: int = 600  # never stop before this many steps
+    warmup_steps: int = 800  # MSE-only steps before the stability terms are switched on
+    stab_lr_factor: float = 1.0  # learning rate x this once the stability terms are on
+    stab_ramp_steps: int = 200  # ramp theta_mon/theta_str linearly from 0 over this many steps
+    # (measured: switching them on at full weight throws the fit off, train MSE 0.06 -> 0.7)
+    # (measured: switching C_mon/C_str on from the start leaves the fit far from converged)
+    threads: int = 1  # torch intra-op threads (2 threads on 2 busy cores measured far slower)
+
+
+@dataclass
+class FitConfig:
+    """Everything one fit needs; loadable from TOML (sections student, loss, train, stability)."""
+
+    variant: str = "kidl"
+    seed: int = 0
+    split: list[float] = field(default_factory=lambda: [0.8, 0.1, 0.1])  # train/val/test
+    vote_resolution: float = 0.1  # majority-vote bin width [m/s^2]
+    domain_v: list[float] = field(default_factory=lambda: [0.0, 40.0])  # [m/s]
+    domain_s: list[float] = field(default_factory=lambda: [0.1, 100.0])  # [m]
+    domain_dv: list[float] = field(default_factory=lambda: [-5.0, 5.0])  # [m/s]
+    val_domain_points: int = 4096  # fixed uniform points for the validation C_mon
+    student: StudentConfig = field(default_factory=StudentConfig)
+    loss: LossConfig = field(default_factory=LossConfig)
+    train: TrainConfig = field(default_factory=TrainConfig)
+    stability: StabilityConfig = field(default_factory=StabilityConfig)
+
+    def __post_init__(self) -> None:
+        if self.variant not in VARIANTS:
+            raise ValueError(f"variant {self.variant!r} is not one of {VARIANTS}")
+        if len(self.split) != 3 or abs(sum(self.split) - 1.0) > 1e-6 or min(self.split) < 0:
+            raise ValueError(f"split {self.split} must be three shares summing to 1")
+
+    @property
+    def domain(self) -> Domain:
+        return Domain(v=tuple(self.domain_v), s=tuple(self.domain_s), dv=tuple(self.domain_dv))
+
+    @property
+    def use_mon(self) -> bool:
+        return _USE_MON[self.variant]
+
+    @property
+    def use_str(self) -> bool:
+        return _USE_STR[self.variant]
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def _build(cls: type, data: dict[str, Any]) -> Any:
+    known = {f.name: f for f in fields(cls)}
+    unknown = set(data) - set(known)
+    if unknown:
+        raise ValueError(f"unknown {cls.__name__} keys: {sorted(unknown)}")
+    kwargs: dict[str, Any] = {}
+    for k, v in data.items():
+        sub = {"student": StudentConfig, "loss": LossConfig, "train": TrainConfig,
+               "stability": StabilityConfig}.get(k) if cls is FitConfig else None
+        kwargs[k] = _build(sub, v) if sub is not None and isinstance(v, dict) else v
+    return cls(**kwargs)
+
+
+def config_from_dict(data: dict[str, Any], **overrides: Any) -> FitConfig:
+    """A :class:`FitConfig` from a nested dict (TOML layout), top-level ``overrides`` applied."""
+    data = copy.deepcopy(data)
+    data.update({k: v for k, v in overrides.items() if v is not None})
+    return _build(FitConfig, data)
+
+
+def load_config(path: str | Path | None = None, **overrides: Any) -> FitConfig:
+    """Read a TOML config (or the defaults when ``path`` is None) and apply ``overrides``."""
+    data: dict[str, Any] = {}
+    if path is not None:
+        with open(path, "rb") as fh:
+            data = tomllib.load(fh)
+    return config_from_dict(data, **overrides)
+
+
+# ----------------------------------------------------------------------------- data
+@dataclass
+class LabelSplit:
+    """Rows of one label set, split by scenario. Arrays: x[N, 3] = [v, s, dv], y[N] [m/s^2]."""
+
+    train_x: np.ndarray
+    train_y: np.ndarray
+    val_x: np.ndarray
+    val_y: np.ndarray
+    test_x: np.ndarray
+    test_y: np.ndarray
+    n_scenarios: dict[str, int]
+
+
+def split_scenarios(sids: np.ndarray, shares: list[float], seed: int
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Seeded permutation of the unique scenario ids cut into train/val/test."""
+    uniq = np.unique(sids)
+    perm = np.random.default_rng(seed).permutation(uniq)
+    n = len(perm)
+    n_tr = int(round(shares[0] * n))
+    n_va = int(round(shares[1] * n))
+    return perm[:n_tr], perm[n_tr:n_tr + n_va], perm[n_tr + n_va:]
+
+
+def vote(samples: pd.DataFrame, resolution: float) -> pd.DataFrame:
+    """Majority vote per scenario (``kidl_train.voting.majority_vote``)."""
+    from .voting import majority_vote
+
+    return majority_vote(samples, resolution=resolution)
+
+
+def prepare_split(samples: pd.DataFrame, variant: str, seed: int, shares: list[float],
+                  resolution: float, votes: pd.DataFrame | None = None) -> LabelSplit:
+    """Training rows for ``variant``; validation and test rows are the votes."""
+    valid = samples[samples["vacc"].notna()]
+    votes = vote(samples, resolution) if votes is None else votes
+    votes = votes[votes["vacc"].notna()]
+    tr, va, te = split_scenarios(votes["sid"].to_numpy(), shares, seed)
+    cols = ["v", "s", "dv"]
+    mode = _ROWS[variant]
+    if mode == "vote":
+        rows = votes[votes["sid"].isin(tr)]
+    elif mode == "all":
+        rows = valid[valid["sid"].isin(tr)]
+    else:
+        pool = valid[valid["sid"].isin(tr)]
+        rng = np.random.default_rng(seed + 1)
+        pick = pool.groupby("sid").indices
+        idx = [ix[rng.integers(len(ix))] for _, ix in sorted(pick.items())]
+        rows = pool.iloc[idx]
+    vsel = votes[votes["sid"].isin(va)]
+    tsel = votes[votes["sid"].isin(te)]
+    f64 = np.float64
+    return LabelSplit(
+        train_x=rows[cols].to_numpy(f64), train_y=rows["vacc"].to_numpy(f64),
+        val_x=vsel[cols].to_numpy(f64), val_y=vsel["vacc"].to_numpy(f64),
+        test_x=tsel[cols].to_numpy(f64), test_y=tsel["vacc"].to_numpy(f64),
+        n_scenarios={"train": len(tr), "val": len(va), "test": len(te),
+                     "train_rows": int(len(rows))},
+    )
+
+
+# ----------------------------------------------------------------------------- training
+@dataclass
+class FitResult:
+    """A trained student with its metrics, stability report and the settings used."""
+
+    model: StudentMLP
+    config: FitConfig
+    metrics: dict[str, Any]
+    stability: dict[str, Any]
+    history: list[dict[str, float]] = field(default_factory=list)
+
+
+def _tensor(a: np.ndarray) -> torch.Tensor:
+    return torch.tensor(np.asarray(a, dtype=np.float32))
+
+
+def _lr_at(step: int, cfg: TrainConfig) -> float:
+    frac = min(1.0, step / max(1, cfg.max_steps))
+    lo = cfg.lr * cfg.lr_final_factor
+    return lo + 0.5 * (cfg.lr - lo) * (1.0 + math.cos(math.pi * frac))
+
+
+def _metrics(model: StudentMLP, x: np.ndarray, y: np.ndarray, prefix: str) -> dict[str, float]:
+    if len(x) == 0:
+        return {}
+    with torch.no_grad():
+        pred = model(_tensor(x))
+    yt = _tensor(y)
+    return {f"{prefix}_mse": float(torch.mean((pred - yt) ** 2)),
+            f"{prefix}_wmape": wmape(pred, yt),
+            f"{prefix}_mae": float(torch.mean((pred - yt).abs()))}
+
+
+def train_student(data: LabelSplit, config: FitConfig, progress: bool = False,
+                  extra_test: LabelSplit | None = None) -> FitResult:
+    """Train one student on ``data`` with ``config`` and return it with its metrics."""
+    t0 = time.perf_counter()
+    torch.set_num_threads(max(1, config.train.threads))
+    torch.manual_seed(config.seed)
+    gen = torch.Generator().manual_seed(config.seed)
+    domain = config.domain
+    lcfg, tcfg = config.loss, config.train
+    use_mon, use_str = config.use_mon, config.use_str
+
+    x_tr, y_tr = _tensor(data.train_x), _tensor(data.train_y)
+    x_va, y_va = _tensor(data.val_x), _tensor(data.val_y)
+    model = StudentMLP(config.student)
+    model.set_normalisation(x_tr, y_tr)
+    opt = torch.optim.Adam(model.parameters(), lr=tcfg.lr, weight_decay=tcfg.weight_decay)
+    val_pts = uniform_domain_points(domain, config.val_domain_points,
+                                    torch.Generator().manual_seed(config.seed + 7),
+                                    boundary_share=lcfg.mon_boundary_share)
+
+    def val_objective() -> dict[str, float]:
+        total, parts = kidl_loss(model, x_va, y_va, lcfg, domain, use_mon, False,
+                                 domain_points=val_pts)
+        obj = float(total.detach())
+        if use_str:
+            c_str, mmin = string_penalty(model, domain, lcfg, jitter=False, create_graph=False)
+            obj += lcfg.theta_str * float(c_str)
+            parts["c_str"] = float(c_str)
+            parts["min_margin"] = float(mmin)
+        parts["objective"] = obj
+        return parts
+
+    best_obj, best_state, best_step, bad = math.inf, copy.deepcopy(model.state_dict()), 0, 0
+    history: list[dict[str, float]] = []
+    n = x_tr.shape[0]
+    bs = n if tcfg.batch_size <= 0 else min(tcfg.batch_size, n)
+    bar = tqdm(range(1, tcfg.max_steps + 1), desc=f"fit {config.variant}", disable=not progress,
+               leave=False, dynamic_ncols=True)
+    step = 0
+    for step in bar:
+        lr_now = _lr_at(step, tcfg) * (tcfg.stab_lr_factor if step > tcfg.warmup_steps
+                                       and (use_mon or use_str) else 1.0)
+        for g in opt.param_groups:
+            g["lr"] = lr_now
+        if bs < n:
+            idx = torch.randint(0, n, (bs,), generator=gen)
+            xb, yb = x_tr[idx], y_tr[idx]
+        else:
+            xb, yb = x_tr, y_tr
+        warm = step <= tcfg.warmup_steps
+        ramp = 1.0 if tcfg.stab_ramp_steps <= 0 else min(
+            1.0, (step - tcfg.warmup_steps) / tcfg.stab_ramp_steps)
+        loss, parts = kidl_loss(model, xb, yb, lcfg, domain, use_mon and not warm,
+                                use_str and not warm, generator=gen, ramp=ramp)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        if step == tcfg.warmup_steps and (use_mon or use_str):
+            best_obj, bad = math.inf, 0  # the objective changes: restart early stopping
+            # fresh Adam moments: the MSE-sized second moments would turn the first large
+            # C_mon gradients into huge steps (measured: train MSE 0.03 -> 0.66 at switch-on)
+            opt = torch.optim.Adam(model.parameters(), lr=_lr_at(step, tcfg),
+                                   weight_decay=tcfg.weight_decay)
+        if step % tcfg.eval_every == 0 or step == tcfg.max_steps:
+            vparts = val_objective()
+            rec = {"step": step, "loss": float(loss.detach()),
+                   **{f"train_{k}": v for k, v in parts.items()},
+                   **{f"val_{k}": v for k, v in vparts.items()}}
+            history.append(rec)
+            if vparts["objective"] < best_obj - 1e-7:
+                best_obj, best_step, bad = vparts["objective"], step, 0
+                best_state = copy.deepcopy(model.state_dict())
+            else:
+                bad += 1
+            bar.set_postfix(val=f"{vparts['objective']:.4f}", mse=f"{parts['mse']:.3f}",
+                            refresh=False)
+            if bad >= tcfg.patience and step >= tcfg.min_steps and (
+                    step > tcfg.warmup_steps + tcfg.patience * tcfg.eval_every
+                    or not (use_mon or use_str)):
+                log.info("early stop at step %d (best %d)", step, best_step)
+                break
+    bar.close()
+    model.load_state_dict(best_state)
+    model.eval()
+    train_time = time.perf_counter() - t0
+    report = stability_report(model, domain, config.stability)
+    metrics: dict[str, Any] = {
+        "steps": step, "best_step": best_step, "best_val_objective": best_obj,
+        "train_seconds": round(train_time, 2), "n_parameters": n_parameters(model),
+        **data.n_scenarios,
+    }
+    metrics.update(_metrics(model, data.train_x, data.train_y, "train"))
+    metrics.update(_metrics(model, data.val_x, data.val_y, "val"))
+    metrics.update(_metrics(model, data.test_x, data.test_y, "test"))
+    if extra_test is not None:
+        metrics.update(_metrics(model, extra_test.test_x, extra_test.test_y, "extra_test"))
+    metrics["verdict"] = verdict(report)
+    log.info("%s: test WMAPE %.3f, %s (%.1f s)", config.variant, metrics.get("test_wmape", 0),
+             metrics["verdict"], train_time)
+    return FitResult(model=model, config=config, metrics=metrics, stability=report,
+                     history=history)
+
+
+def _concat(a: LabelSplit, b: LabelSplit) -> LabelSplit:
+    cat = np.concatenate
+    return LabelSplit(
+        train_x=cat([a.train_x, b.train_x]), train_y=cat([a.train_y, b.train_y]),
+        val_x=cat([a.val_x, b.val_x]), val_y=cat([a.val_y, b.val_y]),
+        test_x=a.test_x, test_y=a.test_y,  # the test set stays the primary set's
+        n_scenarios={"train": a.n_scenarios["train"] + b.n_scenarios["train"],
+                     "val": a.n_scenarios["val"] + b.n_scenarios["val"],
+                     "test": a.n_scenarios["test"],
+                     "train_rows": a.n_scenarios["train_rows"] + b.n_scenarios["train_rows"],
+                     "extra_train": b.n_scenarios["train"], "extra_val": b.n_scenarios["val"],
+                     "extra_test": b.n_scenarios["test"]},
+    )
+
+
+def fit_samples(samples: pd.DataFrame, config: FitConfig,
+                extra_samples: pd.DataFrame | None = None, progress: bool = False
+                ) -> FitResult:
+    """Fit ``config.variant`` to a samples table (``load_recorded`` layout).
+
+    ``extra_samples`` (e.g. the uniform coverage set) are split the same way and added to the
+    training and validation rows; the test metrics stay on ``samples``' test scenarios, and
+    ``extra_test_*`` metrics report the extra set's own test scenarios.
+    """
+    data = prepare_split(samples, config.variant, config.seed, config.split,
+                         config.vote_resolution)
+    extra = None
+    if extra_samples is not None:
+        extra = prepare_split(extra_samples, config.variant, config.seed, config.split,
+                              config.vote_resolution)
+        data = _concat(data, extra)
+    return train_student(data, config, progress=progress, extra_test=extra)
+
+
+# ----------------------------------------------------------------------------- files
+def load_samples(path: str | Path, style: str | None = None) -> pd.DataFrame:
+    """Samples of a recorded label file or cache (``kidl_train.recorded.load_labels``)."""
+    from .recorded import load_labels
+
+    df = load_labels(path)
+    if style is not None and "style" in df.columns:
+        df = df[df["style"] == style].reset_index(drop=True)
+        if df.empty:
+            raise ValueError(f"{path}: no samples of style {style!r}")
+    return df
+
+
+def samples_style(samples: pd.DataFrame) -> str:
+    """The single driver style of a samples table ('normal' if it has no style column)."""
+    if "style" not in samples.columns:
+        return "normal"
+    styles = sorted(samples["style"].dropna().unique().tolist())
+    if len(styles) != 1:
+        raise ValueError(f"samples mix styles {styles}; pass --style")
+    return str(styles[0])
+
+
+def _to_jsonable(obj: Any) -> Any:
+    if is_dataclass(obj):
+        return _to_jsonable(asdict(obj))
+    if isinstance(obj, dict):
+        return {str(k): _to_jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_to_jsonable(v) for v in obj]
+    if isinstance(obj, (np.floating, np.integer)):
+        return obj.item()
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj
+
+
+def export_model(result: FitResult, path: str | Path, *, name: str, teacher: str,
+                 style: str, prompt_hash: str | None, label_set_hash: str | None,
+                 labels: dict[str, Any] | None = None, description: str = "") -> Path:
+    """Write ``result.model`` as a contract TorchScript file with its model card."""
+    cfg = result.config
+    training = {
+        "variant": cfg.variant,
+        "seed": cfg.seed,
+        "config": cfg.to_dict(),
+        "metrics": result.metrics,
+        "labels": labels or {},
+        "stability_terms": {
+            "C_mon": bool(cfg.use_mon), "C_str": bool(cfg.use_str),
+            "mon_domain_points": cfg.loss.mon_domain_points if cfg.use_mon else 0,
+            "str_target": cfg.loss.str_target if cfg.use_str else None,
+        },
+        "torch": torch.__version__,
+    }
+    desc = description or (f"KIDL student ({cfg.variant}): MLP {cfg.student.hidden} "
+                           f"{cfg.student.activation} distilled from LLM labels")
+    return save_model(result.model, path, name=name, domain=cfg.domain, description=desc,
+                      teacher=teacher, prompt_hash=prompt_hash, label_set_hash=label_set_hash,
+                      style=style, training=_to_jsonable(training),
+                      stability=_to_jsonable(result.stability))
+
+
+def fit_files(labels: str | Path, config: FitConfig, out: str | Path,
+              extra_labels: str | Path | None = None, style: str | None = None,
+              progress: bool = False, name: str | None = None) -> FitResult:
+    """Load label files, fit, and export to ``out`` (the ``kidl-train fit`` command)."""
+    from .prompt import prompt_hash
+    from .voting import label_set_hash
+
+    labels = Path(labels)
+    samples = load_samples(labels, style)
+    st = style or samples_style(samples)
+    extra = None
+    info: dict[str, Any] = {"file": labels.name, "label_set_hash": label_set_hash(samples),
+                            "n_samples": int(len(samples)),
+                            "n_valid": int(samples["vacc"].notna().sum()),
+                            "extra_labels": None}
+    if extra_labels is not None:
+        extra_labels = Path(extra_labels)
+        extra = load_samples(extra_labels, st)
+        info["extra_labels"] = {"file": extra_labels.name,
+                                "label_set_hash": label_set_hash(extra),
+                                "n_samples": int(len(extra))}
+    result = fit_samples(samples, config, extra, progress=progress)
+    combined = samples if extra is None else pd.concat([samples, extra], ignore_index=True)
+    teacher = f"recorded: {labels.name}" + (f" + {extra_labels.name}" if extra_labels else "")
+    out_name = name or Path(out).stem
+    # the recorded loader verifies the user messages against prompt v1 (None if they differ)
+    p_hash = samples.attrs.get("prompt_hash", prompt_hash(st))
+    info["prompt_verified"] = p_hash is not None
+    export_model(result, out, name=out_name, teacher=teacher, style=st,
+                 prompt_hash=p_hash, label_set_hash=label_set_hash(combined),
+                 labels=info)
+    return result
+
+
+__all__ = ["VARIANTS", "TrainConfig", "FitConfig", "LabelSplit", "FitResult", "load_config",
+           "config_from_dict", "split_scenarios", "prepare_split", "train_student",
+           "fit_samples", "load_samples", "samples_style", "export_model", "fit_files"]

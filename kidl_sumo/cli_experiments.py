@@ -23,6 +23,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help=f"growth of ||u_i||_inf still called stable [m/s] "
                         f"(default {STRING_TOLERANCE})")
     p.add_argument("--out", type=Path, default=None, help="default runs/platoon_<model>")
+    p.add_argument("--keep-runs", action="store_true",
+                   help="keep each v_e's SUMO files and summary beside its PNG")
     p.set_defaults(func=_platoon)
 
     r = sub.add_parser("ring", help="Sugiyama ring: waves and stop-and-go from a small nudge")
@@ -48,7 +50,8 @@ def _platoon(args: argparse.Namespace) -> int:
         folder = out / model.stem if len(models) > 1 else out
         rows = run_platoon(PlatoonConfig(model=model, speeds=args.speed, out=folder,
                                          vehicles=args.vehicles, duration=args.duration,
-                                         tolerance=args.tolerance))
+                                         tolerance=args.tolerance,
+                                         keep_runs=args.keep_runs))
         results[model.stem] = rows
         print(f"== {model}")
         print(f"{'v_e':>6} {'s_e':>8} {'verdict':>16} {'max growth':>11} {'margin':>9} agrees")

@@ -8,6 +8,8 @@ from __future__ import annotations
 import json
 import logging
 import math
+import shutil
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -76,6 +78,7 @@ class PlatoonConfig:
     tolerance: float = STRING_TOLERANCE  # [m/s]
     seed: int = 42
     plots: bool = True
+    keep_runs: bool = False  # keep each v_e's route, sumocfg, summary.json and norms.npz
 
 
 def write_platoon_scenario(folder: Path, model_path: Path, v_e: float, s_e: float,
@@ -135,10 +138,11 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
             results.append(row)
             continue
         folder = cfg.out / f"v{v_e:g}"
-        scen = write_platoon_scenario(folder, model_path, v_e, eq.s, cfg.vehicles, cfg.duration)
-        summary = run_scenario(RunConfig(sumocfg=scen, out=folder, seed=cfg.seed, plots=False,
+        work = folder if cfg.keep_runs else Path(tempfile.mkdtemp(prefix="kidl-platoon-"))
+        scen = write_platoon_scenario(work, model_path, v_e, eq.s, cfg.vehicles, cfg.duration)
+        summary = run_scenario(RunConfig(sumocfg=scen, out=work, seed=cfg.seed, plots=False,
                                          scripted={"p000": leader_speed_profile(v_e)}))
-        t, speeds = platoon_speeds(pd.read_parquet(folder / "fcd.parquet"), cfg.vehicles)
+        t, speeds = platoon_speeds(pd.read_parquet(work / "fcd.parquet"), cfg.vehicles)
         verdict = string_verdict(speeds, v_e, cfg.tolerance)
         row.update({"stable": verdict.stable,
                     "verdict": "string stable" if verdict.stable else "string unstable",
@@ -151,14 +155,19 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
         row["agrees"] = row["stable"] == row["predicted_stable"]
         if not row["agrees"]:
             row["note"] = _disagreement_cause(row)
-        np.savez_compressed(folder / "norms.npz", norms=verdict.norms, t=t)
+        row["norms"] = [round(float(x), 6) for x in verdict.norms]
         if cfg.plots:
+            folder.mkdir(parents=True, exist_ok=True)
             platoon_figure(t, speeds, verdict, v_e, model.name, folder / "platoon.png")
-        (folder / "fcd.parquet").unlink()  # the PNG and norms keep what matters; FCD is large
+        if cfg.keep_runs:
+            (work / "fcd.parquet").unlink()  # the PNG and norms keep what matters
+        else:
+            shutil.rmtree(work, ignore_errors=True)
         results.append(row)
         log.info("v_e %.1f: %s (max diff %.2e, margin %.3g)", v_e, row["verdict"],
                  row["max_difference"], margin)
-    pd.DataFrame(results).to_csv(cfg.out / "results.csv", index=False)
+    pd.DataFrame(results).drop(columns=["norms"], errors="ignore").to_csv(
+        cfg.out / "results.csv", index=False)
     (cfg.out / "results.json").write_text(json.dumps(results, indent=2, default=float))
     if cfg.plots:
         verdict_figure(results, model.name, cfg.out / "verdicts.png")
@@ -194,7 +203,7 @@ def platoon_figure(t: np.ndarray, speeds: np.ndarray, verdict, v_e: float, name:
                    png: Path) -> Path:
     """The paper's figure: speeds over time (left), ||u_i|| - ||u_(i-1)|| along the platoon."""
     plt = _pyplot()
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.2), dpi=110)
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.2), dpi=80)
     cmap = plt.get_cmap("viridis")
     n = speeds.shape[0]
     for i in range(n):
@@ -350,7 +359,8 @@ def run_ring(cfg: RingConfig) -> dict[str, Any]:
 def platoon_report(results: dict[str, list[dict[str, Any]]], out: Path) -> Path:
     """Markdown table (model x v_e: verdict, max growth, margin, agreement) + combined CSV."""
     rows = [r for rs in results.values() for r in rs]
-    pd.DataFrame(rows).to_csv(out / "platoon_results.csv", index=False)
+    pd.DataFrame(rows).drop(columns=["norms"], errors="ignore").to_csv(
+        out / "platoon_results.csv", index=False)
     lines = ["# Platoon disturbance test in SUMO", "",
              "100 vehicles at the model's own equilibrium gap; at t = 6 s the leader brakes at "
              "0.5 m/s^2 for 3 s, then accelerates at 0.5 m/s^2 for 3 s; 100 s at 0.1 s steps "

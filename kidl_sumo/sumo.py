@@ -11,8 +11,10 @@ environment variable is needed.
 """
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
+import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -47,6 +49,31 @@ def _import_libsumo():
             pass
     import libsumo
     return libsumo
+
+
+class _Captured:
+    text: str = ""
+
+
+@contextlib.contextmanager
+def _captured_stderr():
+    """Copy what SUMO's C++ code writes to file descriptor 2 while loading (it is passed on
+    to the real stderr afterwards), so load errors can be quoted in one line."""
+    captured = _Captured()
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile(mode="w+b") as tmp:
+        os.dup2(tmp.fileno(), 2)
+        try:
+            yield captured
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            tmp.seek(0)
+            data = tmp.read()
+            captured.text = data.decode(errors="replace")
+            if data:
+                os.write(2, data)
 
 
 @dataclass(frozen=True)
@@ -123,12 +150,19 @@ class SumoSession:
         self._raw_get_speed = getattr(raw, "vehicle_getSpeed", veh.getSpeed)
         self._raw_get_leader = getattr(raw, "vehicle_getLeader", veh.getLeader)
         self._raw_set_speed = getattr(raw, "vehicle_setSpeed", veh.setSpeed)
-        try:
-            self.libsumo.start(args)
-        except Exception as exc:  # libsumo raises TraCIException / FatalTraCIError
-            text = self._sumo_error_text() or str(exc)
+        with _captured_stderr() as captured:
+            try:
+                self.libsumo.start(args)
+                failure = None
+            except Exception as exc:  # libsumo raises TraCIException / FatalTraCIError
+                failure = exc
+        if failure is not None:
+            lines = [ln.strip() for ln in captured.text.splitlines() if ln.strip()]
+            errors = [ln for ln in lines if ln.startswith("Error")]
+            text = self._sumo_error_text() or " | ".join(errors[:5]) or str(failure)
             self._cleanup_log()
-            raise SumoError(self.sumocfg, f"SUMO failed to load the scenario: {text}") from exc
+            raise SumoError(self.sumocfg, f"SUMO failed to load the scenario: {text}"
+                            ) from failure
         self._open = True
         self.dt = float(self.libsumo.simulation.getDeltaT())  # [s]
 

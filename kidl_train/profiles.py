@@ -80,8 +80,11 @@ def ordering_exceptions(curves: list[ProfileCurves], tolerance: float = ORDER_TO
     for a, b in zip(curves[:-1], curves[1:]):
         for v, sa, sb in zip(a.v, a.s_e, b.s_e):
             if not (np.isfinite(sa) and np.isfinite(sb)):
+                which = " and ".join(c.name for c, s in ((a, sa), (b, sb)) if not np.isfinite(s))
                 out.append({"v": float(v), "pair": f"{a.name} > {b.name}", "s_a": float(sa),
-                            "s_b": float(sb), "reason": "no equilibrium for one of them"})
+                            "s_b": float(sb), "reason": f"no equilibrium of {which} inside the "
+                            f"gap domain (s_e above its top) at this speed; the other's s_e "
+                            f"is {sb if np.isfinite(sb) else sa:.1f} m"})
             elif not sa > sb + tolerance:
                 out.append({"v": float(v), "pair": f"{a.name} > {b.name}", "s_a": float(sa),
                             "s_b": float(sb), "reason": f"s_e {sa:.2f} <= {sb:.2f} m"})

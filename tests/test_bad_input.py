@@ -117,3 +117,13 @@ def test_inspect_prints_card(idm_model_path):
     proc = _cli("inspect", str(idm_model_path))
     assert proc.returncode == 0, proc.stderr
     assert "model:         idm" in proc.stdout and "v0=30" in proc.stdout
+
+
+def test_sumo_load_error_from_additional_file_is_quoted(ring_cfg):
+    """Errors SUMO only prints to its stderr (not its error log) still reach the one line."""
+    (ring_cfg.parent / "bad.add.xml").write_text(
+        '<additional><edgeData id="dump" file="dump.xml" begin="100"/></additional>')
+    ring_cfg.write_text(ring_cfg.read_text().replace(
+        "</input>", '<additional-files value="bad.add.xml"/></input>'))
+    proc = _cli("run", str(ring_cfg), "--out", str(ring_cfg.parent / "o"))
+    _assert_one_line_error(proc, "SUMO failed to load", "End before or at begin")

@@ -30,8 +30,6 @@ SPEED_MODE_MODEL_ONLY = 32
 """Speed mode: SUMO applies the commanded speed unchanged (no safe-speed, accel, decel checks)."""
 SPEED_MODE_SUMO_SAFE = 33
 """Speed mode: as 32, but SUMO may lower the speed to its own safe speed (bit 0)."""
-SPEED_MODE_SUMO_DEFAULT = 31
-"""SUMO's default speed mode (restored when control is released)."""
 LEADER_LOOKAHEAD = 1000.0
 """How far ahead a leader is searched [m]."""
 
@@ -256,15 +254,6 @@ class SumoSession:
         self._controlled.add(vid)
         self._cache_speeds = self._cache_speeds and not sumo_safe
 
-    def release(self, vid: str) -> None:
-        """Give a vehicle back to SUMO's own model (as Flow's controllers returning None)."""
-        if vid in self._controlled:
-            self._controlled.discard(vid)
-            self._known_speed.pop(vid, None)
-            self._commanded.discard(vid)
-            self.libsumo.vehicle.setSpeed(vid, -1)
-            self.libsumo.vehicle.setSpeedMode(vid, SPEED_MODE_SUMO_DEFAULT)
-
     def forget(self, vid: str) -> None:
         """Drop a vehicle that left the network."""
         self._controlled.discard(vid)
@@ -408,14 +397,6 @@ class SumoSession:
 
     def route_id(self, vid: str) -> str:
         return self.libsumo.vehicle.getRouteID(vid)
-
-    @staticmethod
-    def version() -> str:
-        lib = _import_libsumo()
-        try:
-            return str(lib.simulation.getVersion()[1])
-        except Exception:  # getVersion needs a running simulation in some builds
-            return "unknown"
 
     # -- lane ends ---------------------------------------------------------------------------
     def lane_end_zone(self, lookback: float = 300.0) -> frozenset[str]:

@@ -24,10 +24,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     run.add_argument("--seed", type=int, default=42, help="SUMO random seed (default 42)")
     run.add_argument("--out", type=Path, default=None,
                      help="run directory (default runs/<scenario name>)")
-    run.add_argument("--failsafe", choices=["none", "sumo-safe"], default=None,
+    run.add_argument("--failsafe", choices=["none", "sumo-safe", "kinematic"], default=None,
                      help="for every KIDL vType: none = the model alone; sumo-safe = SUMO may "
-                          "lower speeds to its safe speed (interventions counted). Default: "
-                          "each vType's kidl.failsafe param, else none")
+                          "lower speeds to its safe speed; kinematic = brake hard enough where "
+                          "the closing rate leaves the model's domain (interventions counted). "
+                          "Default: each vType's kidl.failsafe param, else none")
     run.add_argument("--fcd-period", type=float, default=0.1,
                      help="FCD sampling period [s] (default every step)")
     run.add_argument("--no-fcd", action="store_true", help="write no fcd.parquet / plot")

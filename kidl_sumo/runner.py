@@ -79,10 +79,10 @@ class _Group:
     model: CarFollowingModel
     path: Path
     vids: list[str] = field(default_factory=list)
-    bounds: list[tuple[float, float, float, float]] = field(default_factory=list)
+    bounds: list[tuple[float, ...]] = field(default_factory=list)
     _array: np.ndarray | None = None
 
-    def add(self, vid: str, bounds: tuple[float, float, float, float]) -> None:
+    def add(self, vid: str, bounds: tuple[float, ...]) -> None:
         self.vids.append(vid)
         self.bounds.append(bounds)
         self._array = None
@@ -93,9 +93,10 @@ class _Group:
         self._array = None
 
     def bounds_array(self) -> np.ndarray:
-        """[n, 4]: accel [m/s^2], decel [m/s^2], minGap [m], maxSpeed [m/s] per vehicle."""
+        """[n, 6] per vehicle: accel [m/s^2], decel [m/s^2], minGap [m], maxSpeed [m/s],
+        emergencyDecel [m/s^2], 1.0 if the kinematic failsafe applies."""
         if self._array is None:
-            self._array = np.array(self.bounds, dtype=float).reshape(-1, 4)
+            self._array = np.array(self.bounds, dtype=float).reshape(-1, 6)
         return self._array
 
 
@@ -178,6 +179,7 @@ class _Stats:
         self.speed_resyncs = 0
         self.lane_end_stops = 0  # vehicle-steps where a lane end acted as a standing leader
         self.vehicle_steps = 0  # controlled vehicle-steps
+        self.kinematic_vehicle_steps = 0
         self.safe_vehicle_steps = 0  # of which under the sumo-safe failsafe
         self.departed = 0
         self.controlled: set[str] = set()
@@ -270,7 +272,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
             from tqdm import tqdm
             bar = tqdm(total=end, unit="sim s", desc=Path(cfg.sumocfg).name,
                        bar_format="{l_bar}{bar}| {n:.0f}/{total_fmt} s [{elapsed}<{remaining}]")
-        bounds: dict[str, tuple[float, float, float, float]] = {}
+        bounds: dict[str, tuple[float, ...]] = {}
         x_offset: dict[str, float] = {}
         raw_by_vid: dict[str, float] = {}
         scripted_live: list[str] = []
@@ -287,6 +289,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                     continue
                 b = g.bounds_array()
                 stats.vehicle_steps += len(g.vids)
+                stats.kinematic_vehicle_steps += int(np.count_nonzero(b[:, 5]))
                 st = sim.read_leader_states(g.vids, b[:, 2])
                 if lane_end_zone:
                     ends = np.full(len(g.vids), np.nan)
@@ -297,7 +300,8 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                                                             g.model.domain.s[1])
                 cmd = compute_step(g.model, st.speed, st.gap, st.leader_speed,
                                    accel_max=b[:, 0], decel_max=b[:, 1], max_speed=b[:, 3],
-                                   dt=dt)
+                                   dt=dt, kinematic=b[:, 5] > 0, emergency_decel=b[:, 4])
+                stats.interventions += cmd.interventions
                 sim.set_speeds(g.vids, cmd.v_next)
                 stats.clamped += cmd.clamped
                 gaps = st.gap[~np.isnan(st.gap)]
@@ -347,7 +351,9 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                 if g is None:
                     continue
                 tb = sim.type_bounds(type_id)
-                bounds[vid] = (tb.accel, tb.decel, tb.min_gap, tb.max_speed)
+                kinematic = failsafe_of[type_id] is Failsafe.KINEMATIC
+                bounds[vid] = (tb.accel, tb.decel, tb.min_gap, tb.max_speed, tb.emergency_decel,
+                               1.0 if kinematic else 0.0)
                 sumo_safe = failsafe_of[type_id] is Failsafe.SUMO_SAFE
                 sim.take_control(vid, sumo_safe=sumo_safe)
                 if sumo_safe:
@@ -416,8 +422,9 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
             "clamped_inputs": stats.clamped,
             "lane_end_vehicle_steps": stats.lane_end_stops,
             "failsafe_interventions": stats.interventions,
-            "failsafe_intervention_share": (stats.interventions / stats.safe_vehicle_steps
-                                            if stats.safe_vehicle_steps else 0.0),
+            "failsafe_intervention_share": (
+                stats.interventions / (stats.safe_vehicle_steps + stats.kinematic_vehicle_steps)
+                if stats.safe_vehicle_steps + stats.kinematic_vehicle_steps else 0.0),
             "controlled_vehicle_steps": stats.vehicle_steps,
             "fcd_rows": fcd.rows_written if fcd is not None else 0,
             "sumo_args": sim.args,

@@ -83,6 +83,7 @@ class TypeBounds:
     min_gap: float  # standstill gap [m]
     max_speed: float  # vehicle's maximum speed [m/s]
     length: float  # [m]
+    emergency_decel: float = 9.0  # [m/s^2]
 
 
 @dataclass
@@ -129,6 +130,7 @@ class SumoSession:
                 "--step-length", f"{step_length:g}",
                 "--step-method.ballistic", "true",
                 "--collision.action", collision_action,
+                "--collision.mingap-factor", "0",
                 "--seed", str(seed),
                 "--no-step-log", "true",
                 "--duration-log.disable", "true",
@@ -238,7 +240,8 @@ class SumoSession:
             vt = self.libsumo.vehicletype
             tb = TypeBounds(accel=vt.getAccel(type_id), decel=vt.getDecel(type_id),
                             min_gap=vt.getMinGap(type_id), max_speed=vt.getMaxSpeed(type_id),
-                            length=vt.getLength(type_id))
+                            length=vt.getLength(type_id),
+                            emergency_decel=vt.getEmergencyDecel(type_id))
             self._type_cache[type_id] = tb
         return tb
 

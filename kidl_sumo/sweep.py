@@ -206,9 +206,9 @@ def load_sweep(path: str | Path) -> SweepConfig:
         if s is not None and not 0.0 <= s <= 1.0:
             raise UserInputError(path, f"share {s} is outside [0, 1]")
     for f in grid.failsafe + [cfg.failsafe]:
-        if f not in ("none", "sumo-safe", SCENARIO_FAILSAFE):
+        if f not in ("none", "sumo-safe", "kinematic", SCENARIO_FAILSAFE):
             raise UserInputError(path, f"failsafe {f!r} is not one of none, sumo-safe, "
-                                       f"{SCENARIO_FAILSAFE}")
+                                       f"kinematic, {SCENARIO_FAILSAFE}")
     if any(x <= 0 for x in grid.scale):
         raise UserInputError(path, "scale values must be positive")
     return cfg

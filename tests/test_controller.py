@@ -46,3 +46,17 @@ def test_interventions_and_failsafe_names():
         assert "none" in str(exc)
     else:
         raise AssertionError("unknown failsafe accepted")
+
+
+def test_kinematic_bound_only_outside_the_domain():
+    from kidl_sumo.controller import KINEMATIC_STOP_GAP, kinematic_bound
+    v = np.array([20.0, 20.0, 20.0])
+    gap = np.array([51.0, 51.0, np.nan])
+    vl = np.array([0.0, 17.0, np.nan])  # dv 20 (outside [-5, 5]), dv 3 (inside), no leader
+    b = kinematic_bound(v, gap, vl, dv_max=5.0)
+    assert b[0] == -(20.0 ** 2) / (2 * (51.0 - KINEMATIC_STOP_GAP))
+    assert np.isinf(b[1]) and np.isinf(b[2])
+    cmd = compute_step(IDM, v[:1], gap[:1], vl[:1], accel_max=np.array([2.0]),
+                       decel_max=np.array([4.5]), max_speed=np.array([50.0]), dt=0.1,
+                       kinematic=np.array([True]), emergency_decel=np.array([9.0]))
+    assert cmd.accel[0] <= b[0] + 1e-9 or cmd.raw_accel[0] <= b[0]

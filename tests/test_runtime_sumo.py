@@ -106,3 +106,38 @@ def test_failsafe_sumo_safe_prevents_collisions_and_counts(tmp_path, ring_edges)
     assert alone["collisions"] > 0 and alone["failsafe_interventions"] == 0
     assert safe["collisions"] == 0 and safe["failsafe_interventions"] > 0
     assert safe["min_speed"] >= 0 and alone["min_speed"] >= 0
+
+
+def _standing_queue(tmp_path, model, failsafe: str) -> dict:
+    """A KIDL car at 25 m/s closing in on a standing car 250 m ahead (dv far above 5 m/s)."""
+    from conftest import ROOT
+    net = ROOT / "networks" / "straight_12km.net.xml"
+    rou = tmp_path / f"q_{failsafe}.rou.xml"
+    rou.write_text(
+        '<routes><vType id="kidl" length="5" minGap="2" accel="2.6" decel="4.5" '
+        'emergencyDecel="9" maxSpeed="40" speedDev="0">'
+        f'<param key="kidl.model" value="{model}"/></vType>'
+        '<vType id="stand" length="5" minGap="2" speedDev="0"/>'
+        '<route id="r" edges="road"/>'
+        '<vehicle id="a_stand" type="stand" route="r" depart="0" departPos="300" '
+        'departSpeed="0"/>'
+        '<vehicle id="b_kidl" type="kidl" route="r" depart="0" departPos="45" '
+        'departSpeed="25" insertionChecks="none"/></routes>')
+    cfg = tmp_path / f"q_{failsafe}.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{net}"/><route-files '
+                   f'value="{rou.name}"/></input><time><end value="40"/></time>'
+                   '</configuration>')
+    return run_scenario(RunConfig(sumocfg=cfg, out=None, failsafe=failsafe,
+                                  scripted={"a_stand": lambda t: 0.0}))
+
+
+def test_kinematic_failsafe_stops_before_a_standing_queue(tmp_path):
+    """Out of its domain (dv clamped to 5 m/s) kidl.pt brakes too late; the kinematic
+    failsafe brakes where the closing rate leaves the domain, and only there."""
+    from conftest import ROOT
+    model = ROOT / "models" / "kidl.pt"
+    alone = _standing_queue(tmp_path, model, "none")
+    safe = _standing_queue(tmp_path, model, "kinematic")
+    assert alone["collisions"] == 1 and alone["clamped_inputs"] > 0
+    assert safe["collisions"] == 0 and safe["min_gap"] > 0.5
+    assert 0 < safe["failsafe_interventions"] < safe["controlled_vehicle_steps"]

@@ -10,7 +10,8 @@ from pathlib import Path
 
 from .baselines import IDMCalibConfig, MLPConfig, PIDLConfig
 from .evaluate import BASELINES, EvalConfig, run_evaluation, write_outputs
-from .loaders import SHARED_DATASETS, repo_root
+from .loaders import SHARED_DATASETS
+from .paths import repo_root
 
 log = logging.getLogger(__name__)
 

@@ -15,7 +15,6 @@ vehicles are automobiles. Every row or stretch that is left out is counted by re
 from __future__ import annotations
 
 import logging
-import os
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,6 +23,7 @@ from typing import Iterable
 import numpy as np
 import pandas as pd
 
+from .paths import shared_dir
 from .trajectories import Pair
 
 log = logging.getLogger(__name__)
@@ -84,17 +84,6 @@ class LoadReport:
 
 
 # --------------------------------------------------------------------------- shared data
-
-def repo_root() -> Path:
-    """The repository root (the folder holding ``kidl_train``)."""
-    return Path(__file__).resolve().parents[1]
-
-
-def shared_dir() -> Path:
-    """``$KIDL_SHARED_DIR`` (parent of ``data/`` and ``labels/``), else ``<repo>/../shared``."""
-    env = os.environ.get("KIDL_SHARED_DIR")
-    return Path(env) if env else repo_root().parent / "shared"
-
 
 @dataclass(frozen=True)
 class DatasetSpec:

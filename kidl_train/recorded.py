@@ -21,13 +21,12 @@ import pandas as pd
 
 from kidl_train.label_cache import STATUS_OK, ReadReport, iter_jsonl, read_cache
 from kidl_train.parsing import A_MAX, ParseStats, parse_answers
+from kidl_train.paths import SHARED_DIR_ENV, shared_dir
 from kidl_train.prompt import PROMPT_VERSION, STYLES, get_prompt
 
 log = logging.getLogger(__name__)
 
 SAMPLE_COLUMNS = ("sid", "sample", "style", "v", "s", "dv", "v_leader", "vacc")
-SHARED_DIR_ENV = "KIDL_SHARED_DIR"
-"""Environment variable naming the shared folder (the one holding ``labels/``)."""
 RECORDED_TEACHER = "recorded:claude-frontier-2026-12-13"
 """Teacher identity given to the shared recorded label sets."""
 DEFAULT_LABEL_FILES = {
@@ -39,22 +38,15 @@ DEFAULT_LABEL_FILES = {
 """File names of the shared label sets inside :func:`shared_labels_dir`."""
 
 
-def repo_root() -> Path:
-    """The repository root (the folder above the ``kidl_train`` package)."""
-    return Path(__file__).resolve().parents[1]
-
-
 def shared_labels_dir() -> Path:
     """The shared labels folder: ``$KIDL_SHARED_DIR/labels`` (or ``$KIDL_SHARED_DIR`` itself if
     it holds the label files), else ``<repo root>/../shared/labels``. Not checked for existence.
     """
-    env = os.environ.get(SHARED_DIR_ENV)
-    if env:
-        base = Path(env).expanduser()
-        if (base / "labels").is_dir() or not any(base.glob("llm_labels*.jsonl*")):
-            return base / "labels"
+    base = shared_dir()
+    if os.environ.get(SHARED_DIR_ENV) and not (base / "labels").is_dir() and any(
+            base.glob("llm_labels*.jsonl*")):
         return base
-    return repo_root().parent / "shared" / "labels"
+    return base / "labels"
 
 
 def default_label_path(name: str = "normal") -> Path:

@@ -90,18 +90,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run ``evaluate`` alone (``python -m kidl_train.cli_evaluate``)."""
-    ap = argparse.ArgumentParser(prog="kidl-train evaluate", description=__doc__.splitlines()[0])
-    ap.add_argument("-v", "--verbose", action="store_true")
-    add_arguments(ap)
-    args = ap.parse_args(argv)
-    logging.basicConfig(level=logging.DEBUG if args.verbose else logging.INFO,
-                        format="%(levelname)s %(name)s: %(message)s")
-    try:
-        return cmd_evaluate(args)
-    except (FileNotFoundError, ValueError) as exc:
-        print(f"kidl-train evaluate: error: {exc}", file=sys.stderr)
-        return 2
+    """Run ``evaluate`` alone (``python -m kidl_train.cli_evaluate ARGS`` = ``kidl-train
+    evaluate ARGS``)."""
+    from .cli import main as cli_main
+
+    return cli_main(["evaluate", *(sys.argv[1:] if argv is None else argv)])
 
 
 if __name__ == "__main__":

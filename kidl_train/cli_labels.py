@@ -204,18 +204,10 @@ def register(subparsers: Any) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of ``python -m kidl_train.cli_labels`` (these subcommands only)."""
-    ap = argparse.ArgumentParser(prog="kidl-train", description=__doc__.splitlines()[0])
-    ap.add_argument("-v", "--verbose", action="store_true", help="debug logging")
-    register(ap.add_subparsers(dest="command", required=True))
-    args = ap.parse_args(argv)
-    logging.basicConfig(level=logging.DEBUG if args.verbose else logging.INFO,
-                        format="%(levelname)s %(name)s: %(message)s")
-    try:
-        return int(args.func(args) or 0)
-    except (UserError, FileNotFoundError, ValueError) as exc:
-        print(f"kidl-train {args.command}: error: {exc}", file=sys.stderr)
-        return 2
+    """Entry point of ``python -m kidl_train.cli_labels`` (the ``kidl-train`` entry point)."""
+    from kidl_train.cli import main as cli_main
+
+    return cli_main(argv)
 
 
 if __name__ == "__main__":

@@ -188,6 +188,38 @@ def _build_pairs(df: pd.DataFrame, segs: Iterable[tuple[int, int]], *, dataset: 
     return pairs
 
 
+def _leader_pairs(veh: pd.DataFrame, leader_ids: np.ndarray, id_col: str, frame_col: str, *,
+                  dataset: str, dt: float, criteria: PairCriteria, report: LoadReport
+                  ) -> tuple[list[Pair], LoadReport]:
+    """Pairs from a per-frame vehicle table of a raw source (NGSIM, HighD).
+
+    ``veh`` has ``id_col``, ``frame_col``, ``x`` (front bumper [m]), ``v`` [m/s], ``a``
+    [m/s^2], ``length`` [m], ``auto`` (bool) and ``lane``; ``leader_ids`` the preceding
+    vehicle per row (<= 0: none). Each row is joined to its leader's same frame; rows without
+    a leader, with a non-automobile follower or leader, a missing leader or a leader in another
+    lane are dropped and counted; contiguous same-leader, same-lane stretches become pairs.
+    """
+    fol = veh.assign(leader=leader_ids)
+    fol = _drop(fol, fol["leader"] <= 0, "no_leader", report)
+    fol = _drop(fol, ~fol["auto"].to_numpy(dtype=bool), "follower_not_automobile", report)
+    lead = veh.rename(columns={id_col: "leader", "x": "x_leader", "v": "v_leader",
+                               "a": "a_leader", "length": "length_leader", "auto": "auto_leader",
+                               "lane": "lane_leader"})
+    m = fol.merge(lead, on=["leader", frame_col], how="left")
+    m = _drop(m, m["x_leader"].isna(), "leader_missing", report)
+    m = _drop(m, ~m["auto_leader"].astype(bool).to_numpy(), "leader_not_automobile", report)
+    m = _drop(m, m["lane_leader"] != m["lane"], "leader_other_lane", report)
+    m = m.sort_values([id_col, frame_col], kind="stable").reset_index(drop=True)
+    m = m.rename(columns={"x": "x_follower", "v": "v_follower", "a": "a_follower"})
+    segs = _segments(m[id_col].to_numpy(), m[frame_col].to_numpy(),
+                     {"leader": m["leader"].to_numpy(), "lane": m["lane"].to_numpy()}, report)
+    fid, lid, frm = (m[c].to_numpy() for c in (id_col, "leader", frame_col))
+    pairs = _build_pairs(m, segs, dataset=dataset, dt=dt, criteria=criteria, report=report,
+                         id_of=lambda s, e: f"{dataset}_{fid[s]}_{lid[s]}_{frm[s]}")
+    report.log()
+    return pairs, report
+
+
 def _bad_motion(df: pd.DataFrame, criteria: PairCriteria) -> np.ndarray:
     """Rows with a negative speed or an implausible acceleration, follower or leader."""
     return ((df["v_follower"] < 0) | (df["v_leader"] < 0)
@@ -306,27 +338,11 @@ def load_ngsim_raw(path: str | Path | pd.DataFrame, dataset: str = "ngsim_raw",
     veh = pd.DataFrame({
         "Vehicle_ID": df["Vehicle_ID"], "Frame_ID": df["Frame_ID"],
         "x": df["Local_Y"] * FEET, "v": df["v_Vel"] * FEET, "a": df["v_Acc"] * FEET,
-        "length": df["v_Length"] * FEET, "cls": df["v_Class"], "lane": df["Lane_ID"],
+        "length": df["v_Length"] * FEET,
+        "auto": (df["v_Class"] == NGSIM_AUTOMOBILE).to_numpy(), "lane": df["Lane_ID"],
     })
-    fol = veh.assign(leader=df["Preceding"].to_numpy())
-    fol = _drop(fol, fol["leader"] <= 0, "no_leader", report)
-    fol = _drop(fol, fol["cls"] != NGSIM_AUTOMOBILE, "follower_not_automobile", report)
-    lead = veh.rename(columns={"Vehicle_ID": "leader", "x": "x_leader", "v": "v_leader",
-                               "a": "a_leader", "length": "length_leader", "cls": "cls_leader",
-                               "lane": "lane_leader"})
-    m = fol.merge(lead, on=["leader", "Frame_ID"], how="left")
-    m = _drop(m, m["x_leader"].isna(), "leader_missing", report)
-    m = _drop(m, m["cls_leader"] != NGSIM_AUTOMOBILE, "leader_not_automobile", report)
-    m = _drop(m, m["lane_leader"] != m["lane"], "leader_other_lane", report)
-    m = m.sort_values(["Vehicle_ID", "Frame_ID"], kind="stable").reset_index(drop=True)
-    m = m.rename(columns={"x": "x_follower", "v": "v_follower", "a": "a_follower"})
-    segs = _segments(m["Vehicle_ID"].to_numpy(), m["Frame_ID"].to_numpy(),
-                     {"leader": m["leader"].to_numpy(), "lane": m["lane"].to_numpy()}, report)
-    fid, lid, frm = (m[c].to_numpy() for c in ("Vehicle_ID", "leader", "Frame_ID"))
-    pairs = _build_pairs(m, segs, dataset=dataset, dt=NGSIM_DT, criteria=criteria, report=report,
-                         id_of=lambda s, e: f"{dataset}_{fid[s]}_{lid[s]}_{frm[s]}")
-    report.log()
-    return pairs, report
+    return _leader_pairs(veh, df["Preceding"].to_numpy(), "Vehicle_ID", "Frame_ID",
+                         dataset=dataset, dt=NGSIM_DT, criteria=criteria, report=report)
 
 
 # --------------------------------------------------------------------------- HighD
@@ -368,28 +384,11 @@ def load_highd(tracks: str | Path | pd.DataFrame, meta: str | Path | pd.DataFram
         "id": tr["id"].to_numpy(), "frame": tr["frame"].to_numpy(),
         "x": np.where(sign > 0, x + w, -x), "v": tr["xVelocity"].to_numpy() * sign,
         "a": tr["xAcceleration"].to_numpy() * sign, "length": w,
-        "car": tr["is_car"].to_numpy(dtype=bool), "lane": tr["laneId"].to_numpy(),
+        "auto": tr["is_car"].to_numpy(dtype=bool), "lane": tr["laneId"].to_numpy(),
     })
     bad = ((veh["v"] < 0) | (veh["a"].abs() > criteria.max_accel) | (veh["length"] <= 0))
     keep = ~bad.to_numpy()
     report.rows_dropped["implausible_motion"] += int((~keep).sum())
     veh, tr = veh.loc[keep], tr.loc[keep]
-    fol = veh.assign(leader=tr["precedingId"].to_numpy())
-    fol = _drop(fol, fol["leader"] <= 0, "no_leader", report)
-    fol = _drop(fol, ~fol["car"].to_numpy(dtype=bool), "follower_not_automobile", report)
-    lead = veh.rename(columns={"id": "leader", "x": "x_leader", "v": "v_leader", "a": "a_leader",
-                               "length": "length_leader", "car": "car_leader",
-                               "lane": "lane_leader"})
-    m = fol.merge(lead, on=["leader", "frame"], how="left")
-    m = _drop(m, m["x_leader"].isna(), "leader_missing", report)
-    m = _drop(m, ~m["car_leader"].astype(bool).to_numpy(), "leader_not_automobile", report)
-    m = _drop(m, m["lane_leader"] != m["lane"], "leader_other_lane", report)
-    m = m.sort_values(["id", "frame"], kind="stable").reset_index(drop=True)
-    m = m.rename(columns={"x": "x_follower", "v": "v_follower", "a": "a_follower"})
-    segs = _segments(m["id"].to_numpy(), m["frame"].to_numpy(),
-                     {"leader": m["leader"].to_numpy(), "lane": m["lane"].to_numpy()}, report)
-    fid, lid, frm = (m[c].to_numpy() for c in ("id", "leader", "frame"))
-    pairs = _build_pairs(m, segs, dataset=dataset, dt=dt, criteria=criteria, report=report,
-                         id_of=lambda s, e: f"{dataset}_{fid[s]}_{lid[s]}_{frm[s]}")
-    report.log()
-    return pairs, report
+    return _leader_pairs(veh, tr["precedingId"].to_numpy(), "id", "frame", dataset=dataset,
+                         dt=dt, criteria=criteria, report=report)

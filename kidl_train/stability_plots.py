@@ -15,6 +15,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
+def _save(fig, path: str | Path) -> Path:
+    """Lay out, write (folder created) and close a figure; return its path."""
+    fig.tight_layout()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
 def _eq_arrays(report: dict[str, Any]) -> dict[str, np.ndarray]:
     eq = report.get("equilibria") or []
     return {k: np.array([e[k] for e in eq], dtype=float)
@@ -43,11 +53,7 @@ def plot_stability(report: dict[str, Any], out_dir: str | Path, name: str = "mod
     ax.set_ylabel("equilibrium gap $s_e$ [m]")
     ax.set_title(f"{name}: equilibrium curve")
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    p = out / f"{name}_equilibrium.png"
-    fig.savefig(p, dpi=120)
-    plt.close(fig)
-    paths.append(p)
+    paths.append(_save(fig, out / f"{name}_equilibrium.png"))
 
     fig, (ax, axd) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
     if d["v"].size:
@@ -72,11 +78,7 @@ def plot_stability(report: dict[str, Any], out_dir: str | Path, name: str = "mod
     axd.set_ylabel("derivative at equilibrium")
     ax.grid(alpha=0.3)
     axd.grid(alpha=0.3)
-    fig.tight_layout()
-    p = out / f"{name}_string.png"
-    fig.savefig(p, dpi=120)
-    plt.close(fig)
-    paths.append(p)
+    paths.append(_save(fig, out / f"{name}_string.png"))
     return paths
 
 
@@ -93,12 +95,7 @@ def plot_margins_overlay(reports: dict[str, dict[str, Any]], path: str | Path) -
     ax.set_title("string-stability margin along the equilibrium curve")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def plot_theta_sweep(thetas: Sequence[float], errors: Sequence[float],
@@ -119,12 +116,7 @@ def plot_theta_sweep(thetas: Sequence[float], errors: Sequence[float],
         ax.axvline(chosen, color="k", ls="--", lw=0.8)
         ax.set_title(rf"$\theta_{{str}}$ sweep (chosen {chosen:g})")
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 __all__ = ["plot_stability", "plot_margins_overlay", "plot_theta_sweep"]

@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 
 from .equilibrium import equilibria
+from .plots import agg_pyplot
 from .errors import UserInputError
 from .model import CarFollowingModel, load_model
 from .runner import RunConfig, run_scenario
@@ -192,17 +193,10 @@ def _disagreement_cause(row: dict[str, Any]) -> str:
 
 
 # ------------------------------------------------------------------------------- plots ----
-def _pyplot():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
-
-
 def platoon_figure(t: np.ndarray, speeds: np.ndarray, verdict, v_e: float, name: str,
                    png: Path) -> Path:
     """The paper's figure: speeds over time (left), ||u_i|| - ||u_(i-1)|| along the platoon."""
-    plt = _pyplot()
+    plt = agg_pyplot()
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.2), dpi=80)
     cmap = plt.get_cmap("viridis")
     n = speeds.shape[0]
@@ -227,7 +221,7 @@ def platoon_figure(t: np.ndarray, speeds: np.ndarray, verdict, v_e: float, name:
 def verdict_figure(results: list[dict[str, Any]], name: str, png: Path) -> Path:
     """Max growth along the platoon and the theoretical margin against v_e."""
     rows = [r for r in results if r.get("stable") is not None]
-    plt = _pyplot()
+    plt = agg_pyplot()
     fig, ax1 = plt.subplots(figsize=(8, 4), dpi=110)
     if rows:
         v = [r["v_e"] for r in rows]
@@ -340,7 +334,7 @@ def run_ring(cfg: RingConfig) -> dict[str, Any]:
               "perturbation": cfg.perturbation, **metrics,
               "collisions": summary["collisions"], "min_gap": summary["min_gap"]}
     (cfg.out / "ring_result.json").write_text(json.dumps(result, indent=2))
-    plt = _pyplot()
+    plt = agg_pyplot()
     fig, ax = plt.subplots(figsize=(8, 3.5), dpi=110)
     ax.plot(per_t.index, per_t["std"], label="speed std across vehicles")
     ax.plot(per_t.index, per_t["mean"], label="mean speed", alpha=0.7)

@@ -9,7 +9,8 @@ MAX_POINTS = 400_000
 """Time-space diagrams subsample to at most this many points."""
 
 
-def _pyplot():
+def agg_pyplot():
+    """matplotlib.pyplot on the Agg backend (no display needed)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -28,7 +29,7 @@ def time_space_diagram(fcd_parquet: Path, png: Path, *, wrap_length: float | Non
     x = df["x"].to_numpy()
     if wrap_length:
         x = np.mod(x, wrap_length)
-    plt = _pyplot()
+    plt = agg_pyplot()
     fig, ax = plt.subplots(figsize=(10, 5), dpi=110)
     sc = ax.scatter(df["time"], x, c=df["speed"], s=0.6, cmap="RdYlGn", vmin=0,
                     vmax=max(1.0, float(df["speed"].max())), rasterized=True, linewidths=0)

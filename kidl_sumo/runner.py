@@ -15,7 +15,6 @@ Outputs in ``out``: ``summary.json`` (also written when the run fails or is inte
 from __future__ import annotations
 
 import hashlib
-import json
 import logging
 import math
 import os
@@ -28,6 +27,7 @@ import numpy as np
 
 from .controller import Failsafe, apply_lane_ends, compute_step, count_interventions
 from .errors import UserInputError
+from .files import write_json_atomic
 from .model import CarFollowingModel, load_model
 from .scenario import KIDL_FAILSAFE_PARAM, KIDL_MODEL_PARAM, check_sumocfg, resolve_model_ref
 from .sumo import SumoSession
@@ -154,12 +154,6 @@ class _FcdWriter:
 
 def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
-
-
-def _write_json_atomic(path: Path, data: dict[str, Any]) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2, default=str))
-    os.replace(tmp, path)
 
 
 class _Stats:
@@ -435,7 +429,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
         if out is not None:
             loops = {rid: {"length": L, "loops": lp} for rid, (L, lp) in route_info.items()}
             summary["routes"] = loops
-            _write_json_atomic(out / "summary.json", summary)
+            write_json_atomic(out / "summary.json", summary)
     if out is not None and fcd is not None and cfg.plots and fcd.rows_written:
         from .plots import time_space_diagram
         loop_lengths = [r["length"] for r in summary["routes"].values() if r["loops"]]
@@ -443,5 +437,5 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
                                  wrap_length=max(loop_lengths) if loop_lengths else None,
                                  title=Path(cfg.sumocfg).stem)
         summary["time_space_png"] = str(png)
-        _write_json_atomic(out / "summary.json", summary)
+        write_json_atomic(out / "summary.json", summary)
     return summary

@@ -44,6 +44,7 @@ from typing import Any, Callable, Iterable, Iterator
 from lxml import etree
 
 from .errors import UserInputError
+from .files import write_json_atomic
 from .scenario import KIDL_MODEL_PARAM
 
 log = logging.getLogger(__name__)
@@ -628,12 +629,6 @@ def measures(spec: RunSpec, run_dir: Path, sim_seconds: float) -> dict[str, Any]
 
 # ---------------------------------------------------------------- one run ---------------------
 
-def _write_json_atomic(path: Path, data: dict[str, Any]) -> None:
-    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}.tmp")
-    tmp.write_text(json.dumps(data, indent=2, default=str))
-    os.replace(tmp, path)
-
-
 def is_complete(run_dir: Path, run_id: str) -> bool:
     """True when ``run_dir/summary.json`` is a finished run of ``run_id``."""
     try:
@@ -671,11 +666,11 @@ def execute_run(spec: RunSpec) -> dict[str, Any]:
             (tmp / "fcd.parquet").unlink(missing_ok=True)
         # paths inside the summary name the folder the run will have once renamed
         summary = json.loads(json.dumps(summary, default=str).replace(str(tmp), str(final)))
-        _write_json_atomic(tmp / "summary.json", summary)
+        write_json_atomic(tmp / "summary.json", summary)
     except Exception as exc:  # recorded and reported; the sweep goes on with the other runs
         log.warning("run %s failed: %s", spec.run_id, exc)
         failed.parent.mkdir(parents=True, exist_ok=True)
-        _write_json_atomic(failed, {**spec.params(), "status": "failed", "error": str(exc)})
+        write_json_atomic(failed, {**spec.params(), "status": "failed", "error": str(exc)})
         shutil.rmtree(tmp, ignore_errors=True)
         return {"run_id": spec.run_id, "status": "failed", "error": str(exc)}
     final.parent.mkdir(parents=True, exist_ok=True)
@@ -827,7 +822,7 @@ def run_sweep(cfg: SweepConfig, jobs: int | None = None, executor: Executor | No
     out = Path(cfg.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
     _clean_stale_attempts(out)
-    _write_json_atomic(out / "sweep.json", {
+    write_json_atomic(out / "sweep.json", {
         "name": cfg.name, "config": asdict(cfg), "runs": [s.run_id for s in specs]})
     todo = [s for s in specs if not is_complete(out / RUNS_DIR / s.run_id, s.run_id)]
     skipped = len(specs) - len(todo)

@@ -1,0 +1,93 @@
+"""Obstacles the model sees besides its real leader: pure numerics, no SUMO calls.
+
+A car-following model knows one thing ahead: a leader at a gap, with a speed. Everything a
+KIDL vehicle must stop for is therefore given to it as a leader (DESIGN: "obstacles"):
+
+* the stop line of a red signal it can still stop for, and of a yellow one it can stop for
+  at under :data:`YELLOW_STOP_DECEL` (SUMO's own yellow rule);
+* the stop line of a link where it must yield: a minor, permissive-green, equal, off-blinking,
+  stop or all-way-stop link that SUMO reports as not open or (minor kinds) with a foe
+  approaching; a stop sign also until the vehicle has come to a full stop there;
+* the end of a lane its route must leave, seen from as far as it needs to stop.
+
+Each is a *standing* leader (speed 0) at that distance. :func:`nearest` keeps, per vehicle,
+the closest of the real leader and these. SUMO reads live in :mod:`kidl_sumo.sumo`; the
+per-step assembly in :mod:`kidl_sumo.plugin`.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+NONE, LEADER, RED_LIGHT, YELLOW, YIELD, LANE_END = range(6)
+"""Obstacle kind codes (index into :data:`KINDS`)."""
+KINDS = ("none", "leader", "red_light", "yellow", "yield", "lane_end")
+"""Names of the obstacle kinds, as recorded."""
+
+YELLOW_STOP_DECEL = 4.0
+"""A yellow signal counts as a stop line when stopping before it needs less than this
+deceleration [m/s^2] (DESIGN lesson; SUMO lets vehicles pass a yellow they cannot brake for)."""
+SIGHT_DECEL = 1.5
+"""Junctions and lane ends are looked up from where braking at this rate would stop the
+vehicle [m/s^2] ..."""
+SIGHT_MARGIN = 15.0
+"""... plus this margin [m] ..."""
+SIGHT_MIN = 50.0
+"""... and never from closer than this [m]."""
+STOPPED_SPEED = 0.1
+"""A vehicle slower than this has stopped (stop signs) [m/s]."""
+STOP_LINE_REACH = 6.0
+"""A stop at most this far before a stop line counts as stopping at it [m]."""
+
+RED_STATES = frozenset("rRu")
+YELLOW_STATES = frozenset("yY")
+YIELD_ON_FOE_STATES = frozenset("gmos")
+"""Minor kinds: yield while a foe approaches or the link is not open."""
+YIELD_IF_CLOSED_STATES = frozenset("=wZ")
+"""Equal (right before left), all-way stop, zipper: yield while SUMO says not open (their
+foe sets are symmetric: waiting on every foe would deadlock)."""
+
+
+def sight_distance(v: np.ndarray) -> np.ndarray:
+    """How far ahead junctions and lane ends are looked up [m] at speed ``v`` [m/s]."""
+    return np.maximum(SIGHT_MIN, v * v / (2.0 * SIGHT_DECEL) + SIGHT_MARGIN)
+
+
+def stop_decel(v: float, dist: float) -> float:
+    """Constant deceleration that stops from ``v`` [m/s] within ``dist`` [m], [m/s^2]."""
+    return v * v / (2.0 * max(dist, 1e-3))
+
+
+def link_obstacle(state: str, has_prio: bool, is_open: bool, has_foe: bool, v: float,
+                  dist: float, emergency_decel: float, stopped_here: bool) -> int:
+    """Obstacle kind at a stop line ``dist`` [m] ahead for one link as SUMO reports it.
+
+    ``state`` is SUMO's one-letter link state; ``stopped_here`` whether the vehicle has
+    already stood at this stop line (stop signs need a full stop first).
+    """
+    if state in RED_STATES:
+        return RED_LIGHT if stop_decel(v, dist) <= emergency_decel else NONE
+    if state in YELLOW_STATES:
+        return YELLOW if stop_decel(v, dist) < YELLOW_STOP_DECEL else NONE
+    if state == "s":
+        return YIELD if (not stopped_here or not is_open or has_foe) else NONE
+    if state in YIELD_ON_FOE_STATES or (state == "O" and not has_prio):
+        return YIELD if (not is_open or has_foe) else NONE
+    if state in YIELD_IF_CLOSED_STATES:
+        return YIELD if not is_open else NONE
+    return NONE  # 'G', 'M', 'O' with priority: go
+
+
+def nearest(gap: np.ndarray, v_leader: np.ndarray, kind: np.ndarray, ob_gap: np.ndarray,
+            ob_speed: np.ndarray, ob_kind: np.ndarray) -> None:
+    """Where an obstacle (finite ``ob_gap`` [m]) is nearer than the current one (NaN = none),
+    it becomes the leader: gap, speed [m/s] and kind are overwritten in place."""
+    use = np.isfinite(ob_gap) & (np.isnan(gap) | (ob_gap < gap))
+    gap[use] = ob_gap[use]
+    v_leader[use] = ob_speed[use]
+    kind[use] = ob_kind[use]
+
+
+def speed_caps(allowed: np.ndarray, max_speed: np.ndarray) -> np.ndarray:
+    """Highest speed a vehicle may be commanded [m/s]: the lane's allowed speed for it
+    (speedFactor included) and its vType's maxSpeed."""
+    return np.minimum(allowed, max_speed)

@@ -19,6 +19,7 @@ COMMAND_MODULES = (
     "kidl_sumo.cli_run",          # run, inspect
     "kidl_sumo.cli_sweep",        # sweep, whatif
     "kidl_sumo.cli_experiments",  # platoon, ring
+    "kidl_sumo.compare",          # compare
 )
 
 

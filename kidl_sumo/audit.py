@@ -1,0 +1,365 @@
+"""Traffic-rule audit of a run: what KIDL vehicles and SUMO's own vehicles did wrong, per step.
+
+``Audit(session, is_kidl)`` watches a running simulation; call :meth:`Audit.after_step` once
+after every ``simulationStep`` and :meth:`Audit.as_dict` at the end (before the session closes:
+SUMO's warning log is read from the session's log file). Figures, separately for the vehicles
+``is_kidl`` names and for the others (``{"kidl": {...}, "sumo": {...}}``):
+
+* ``collisions`` (each colliding pair once, counted for the collider's group), split into
+  ``collisions_lane`` and ``collisions_junction`` (internal lanes, ids starting with ':'); SUMO
+  must check junctions (``--collision.check-junctions``, on by default in :class:`SumoSession`);
+* ``red_light_passes``: a vehicle entered a junction through a signalised link whose state was
+  red ('r', or red-yellow 'u') during the step it crossed the stop line; ``yellow_entries``
+  the same on yellow (legal when stopping was not possible; reported, not a violation);
+* ``yield_violations``: a vehicle entered a give-way link (minor 'm', right-before-left '=',
+  stop 's', allway stop 'w', off-blinking 'o', or a signal's permissive green 'g') that SUMO
+  reported closed for that vehicle one step before (``vehicle.getNextLinks``' open
+  flag: a foe has the right of way);
+* ``speeding_vehicle_steps``: vehicle-steps with speed above ``speed_tolerance`` (1.05) x the
+  allowed speed = min(lane speed limit x the vehicle's speedFactor, its maxSpeed); of these
+  ``speeding_vehicle_steps_junction`` on internal lanes; ``vehicle_steps`` all vehicle-steps;
+* ``emergency_stops``: vehicle-steps in SUMO's emergency-stopping list (SUMO forcing a vehicle
+  to stand, e.g. "performs emergency stop at the end of lane"); ``lane_end_emergency_stops``
+  those within 1 m of their lane's end (the lane-end warnings);
+* ``zipper_closed_entries``: entries into a zipper link SUMO reported closed one step before
+  (SUMO's own zipper merging does this routinely, so it is not a yield violation);
+* ``teleports``: ``{jam, yield, wrong_lane, collision, other, total}`` (causes from SUMO's
+  live teleport statistics, read in the steps a teleport starts), and ``arrivals``;
+* ``backstop_interventions``: for KIDL vehicles the value of ``backstop()`` (the driving
+  plugin's count of SUMO overriding a command), None for SUMO's vehicles.
+
+Cost: one read per watched lane (the front vehicle, plus its distance and next link only when
+it is within two steps of the stop line), one per traffic light, one speed read per vehicle
+(its lane only when the speed is above the lowest bound it could have), one read of SUMO's
+collision, emergency-stop, teleport and arrival lists (SUMO's teleport statistics in the
+steps a teleport starts; the position of emergency-stopping vehicles). ``benchmarks/bench_audit.py`` measures it against the step.
+"""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from typing import Any, Callable, Iterable
+
+from .sumo import YIELD_STATES, AuditLink, AuditReader
+
+SPEED_TOLERANCE = 1.05
+"""A vehicle-step speeds above this factor x its allowed speed [-]."""
+RED_STATES = frozenset("ru")
+"""Signal states where entering the junction is a red-light pass."""
+YELLOW_STATES = frozenset("yY")
+"""Signal states counted as yellow entries."""
+GIVE_WAY_STATES = (YIELD_STATES - {"Z"}) | {"g"}
+"""Link states where entering while the link is closed is a yield violation."""
+STOP_LINE_REACH = 2.0
+"""A front vehicle is watched when its distance to the stop line [m] is below
+``STOP_LINE_REACH`` x (speed x step + 1 m): it may cross the line within the next step."""
+LANE_END_REACH = 1.0
+"""An emergency stop this close to the lane's end [m] is a lane-end emergency stop."""
+
+
+@dataclass
+class Teleports:
+    jam: int = 0
+    yield_: int = 0
+    wrong_lane: int = 0
+    collision: int = 0
+    other: int = 0
+    total: int = 0
+
+    def as_dict(self) -> dict[str, int]:
+        d = asdict(self)
+        d["yield"] = d.pop("yield_")
+        return {k: d[k] for k in ("jam", "yield", "wrong_lane", "collision", "other", "total")}
+
+
+@dataclass
+class Counts:
+    """Figures of one group of vehicles (see the module docstring)."""
+
+    collisions: int = 0
+    collisions_lane: int = 0
+    collisions_junction: int = 0
+    red_light_passes: int = 0
+    yellow_entries: int = 0
+    yield_violations: int = 0
+    speeding_vehicle_steps: int = 0
+    speeding_vehicle_steps_junction: int = 0
+    vehicle_steps: int = 0
+    lane_end_emergency_stops: int = 0
+    emergency_stops: int = 0
+    zipper_closed_entries: int = 0
+    teleports: Teleports = field(default_factory=Teleports)
+    arrivals: int = 0
+    junction_entries: int = 0  # watched links entered (signalised or give-way)
+    max_speed_ratio: float = 0.0  # highest speed / allowed speed seen [-]
+    yield_violations_by_state: dict[str, int] = field(default_factory=dict)
+
+    def as_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["teleports"] = self.teleports.as_dict()
+        d["max_speed_ratio"] = round(self.max_speed_ratio, 4)
+        return d
+
+
+class Audit:
+    """Counts traffic-rule violations of KIDL vehicles and of SUMO's vehicles, per step.
+
+    ``session``: a :class:`kidl_sumo.sumo.SumoAdapter` (a :class:`SumoSession` or an attached
+    libsumo/traci connection). ``is_kidl``: a set of vehicle ids or a predicate, asked once per
+    vehicle, the first time :meth:`after_step` sees it (so it must be right from the step
+    after the vehicle departed). ``backstop``: returns the driving plugin's backstop
+    interventions (KIDL only). Side effects: none on the simulation (reads only).
+    """
+
+    def __init__(self, session: Any,
+                 is_kidl: Callable[[str], bool] | set[str] | frozenset[str] | None = None,
+                 *, backstop: Callable[[], int | None] | None = None,
+                 speed_tolerance: float = SPEED_TOLERANCE) -> None:
+        self.reader = AuditReader(session)
+        if is_kidl is None:
+            is_kidl = _by_type(session, lambda t: bool(
+                session.type_param(t, "kidl.model").strip()))
+        self._is_kidl = is_kidl.__contains__ if isinstance(is_kidl, (set, frozenset)) \
+            else is_kidl
+        self._backstop = backstop
+        self.tol = float(speed_tolerance)
+        self.dt = float(session.dt)
+        links = self.reader.watched_links()
+        self._link: dict[tuple[str, str], AuditLink] = {(lk.lane, lk.via): lk for lk in links}
+        self._watched_lanes = sorted({lk.lane for lk in links})
+        self._tls_ids = sorted({lk.tls for lk in links if lk.tls})
+        self._min_limit = self.reader.min_lane_speed()  # [m/s]
+        self.counts = {True: Counts(), False: Counts()}
+        self._group: dict[str, bool] = {}
+        self._bounds: dict[str, tuple[float, float, float]] = {}  # sf, maxSpeed, lower bound
+        self._candidates: dict[str, tuple[str, str, str, bool]] = {}
+        self._pairs: set[tuple[str, str]] = set()
+        self._teleport_stats = r0 = self.reader.teleport_stats()
+        self._stats0 = dict(r0)
+        self._steps = 0
+        self.junction_collisions_checked = self.reader.junction_collisions_checked()
+
+    @classmethod
+    def for_plugin(cls, session: Any, plugin: Any, **kw: Any) -> "Audit":
+        """An audit whose KIDL group is the vTypes ``plugin`` (a :class:`KidlPlugin`) drives,
+        with its backstop count (``stats.backstop_actions``)."""
+        pick = getattr(plugin, "is_kidl_type", None) or getattr(plugin, "_selected")
+
+        def backstop() -> int | None:
+            return plugin.stats.as_dict().get("backstop_actions")
+        return cls(session, _by_type(session, pick), backstop=backstop, **kw)
+
+    def step(self) -> None:
+        """Alias of :meth:`after_step` (the runner's observer protocol)."""
+        self.after_step()
+
+    # -- groups ----------------------------------------------------------------------------------
+    def _kidl(self, vid: str) -> bool:
+        g = self._group.get(vid)
+        if g is None:
+            g = self._group[vid] = bool(self._is_kidl(vid))
+        return g
+
+    def _new_vehicle(self, vid: str) -> tuple[float, float, float]:
+        sf = self.reader.speed_factor(vid)
+        vmax = self.reader.max_speed(vid)
+        lower = self.tol * min(self._min_limit * sf, vmax)  # no lane allows less [m/s]
+        b = self._bounds[vid] = (sf, vmax, lower)
+        self._kidl(vid)
+        return b
+
+    # -- per step ----------------------------------------------------------------------------------
+    def after_step(self) -> None:
+        """Count what happened in the step SUMO just made."""
+        r = self.reader
+        self._steps += 1
+        states = r.tls_states(self._tls_ids) if self._tls_ids else {}
+        ids = r.vehicle_ids()
+        present = set(ids)
+        self._check_entries(states, present)
+        self._check_speeds(ids)
+        for collider, victim, lane in r.collisions():
+            pair = (collider, victim)
+            if pair in self._pairs:  # with collision.action warn a crash persists
+                continue
+            self._pairs.add(pair)
+            c = self.counts[self._kidl(collider)]
+            c.collisions += 1
+            if lane.startswith(":"):
+                c.collisions_junction += 1
+            else:
+                c.collisions_lane += 1
+        for vid in r.emergency_stopping():
+            c = self.counts[self._kidl(vid)]
+            c.emergency_stops += 1
+            if vid in present and r.distance_to_end(vid, r.lane_of(vid)) <= LANE_END_REACH:
+                c.lane_end_emergency_stops += 1
+        starts = r.teleport_starts()
+        if starts:
+            self._count_teleports(starts)
+        for vid in r.arrived():
+            self.counts[self._kidl(vid)].arrivals += 1
+            self._bounds.pop(vid, None)
+            self._candidates.pop(vid, None)
+        self._watch_stop_lines()
+
+    def _count_teleports(self, starts: tuple[str, ...]) -> None:
+        """Attribute the rise of SUMO's teleport counters this step to the vehicles."""
+        now = self.reader.teleport_stats()
+        rise = {k: now[k] - self._teleport_stats[k] for k in now}
+        self._teleport_stats = now
+        for vid in starts:
+            t = self.counts[self._kidl(vid)].teleports
+            t.total += 1
+            for key, attr in (("jam", "jam"), ("yield", "yield_"), ("wrongLane", "wrong_lane")):
+                if rise.get(key, 0) > 0:
+                    rise[key] -= 1
+                    setattr(t, attr, getattr(t, attr) + 1)
+                    break
+            else:
+                if any(vid in p for p in self._pairs):
+                    t.collision += 1
+                else:
+                    t.other += 1
+
+    def _check_entries(self, states: dict[str, str], present: set[str]) -> None:
+        """Vehicles that were about to cross a watched stop line: did they, and how?"""
+        r = self.reader
+        for vid, (lane, via, state, is_open) in self._candidates.items():
+            if vid not in present:
+                continue
+            now = r.lane_of(vid)
+            if now != via and not (now.startswith(":") and now.rsplit("_", 2)[0]
+                                   == via.rsplit("_", 2)[0]):
+                continue
+            link = self._link[(lane, via)]
+            c = self.counts[self._kidl(vid)]
+            c.junction_entries += 1
+            if link.tls:
+                ch = states[link.tls][link.index]
+                if ch in RED_STATES:
+                    c.red_light_passes += 1
+                    continue
+                if ch in YELLOW_STATES:
+                    c.yellow_entries += 1
+                    continue
+            if is_open:
+                continue
+            if state in GIVE_WAY_STATES:
+                c.yield_violations += 1
+                c.yield_violations_by_state[state] = c.yield_violations_by_state.get(state, 0) + 1
+            elif state == "Z":
+                c.zipper_closed_entries += 1
+        self._candidates = {}
+
+    def _watch_stop_lines(self) -> None:
+        """Remember, per watched lane, the front vehicle if it may cross the line next step."""
+        r = self.reader
+        reach = STOP_LINE_REACH
+        dt = self.dt
+        for lane in self._watched_lanes:
+            vid = r.front_vehicle(lane)
+            if not vid:
+                continue
+            d = r.distance_to_end(vid, lane)
+            if d > reach * (r.speed(vid) * dt + 1.0):
+                continue
+            nl = r.next_link(vid)
+            if nl is None or (lane, nl[0]) not in self._link:
+                continue
+            self._candidates[vid] = (lane, nl[0], nl[1], nl[2])
+
+    def _check_speeds(self, ids: Iterable[str]) -> None:
+        r = self.reader
+        speed = r.speed
+        bounds = self._bounds
+        kidl_steps = total = 0
+        tol = self.tol
+        for vid in ids:
+            b = bounds.get(vid) or self._new_vehicle(vid)
+            total += 1
+            g = self._group[vid]
+            kidl_steps += g
+            v = speed(vid)
+            if v <= b[2]:
+                continue
+            lane = r.lane_of(vid)
+            allowed = min(r.lane_speed(lane) * b[0], b[1])
+            c = self.counts[g]
+            if allowed > 0:
+                c.max_speed_ratio = max(c.max_speed_ratio, v / allowed)
+            if v > tol * allowed + 1e-9:
+                c.speeding_vehicle_steps += 1
+                if lane.startswith(":"):
+                    c.speeding_vehicle_steps_junction += 1
+        self.counts[True].vehicle_steps += kidl_steps
+        self.counts[False].vehicle_steps += total - kidl_steps
+
+    # -- results -------------------------------------------------------------------------------
+    def as_dict(self) -> dict[str, dict[str, Any]]:
+        """``{"kidl": {...}, "sumo": {...}}`` (call before the session closes)."""
+        kidl = self.counts[True].as_dict()
+        sumo = self.counts[False].as_dict()
+        kidl["backstop_interventions"] = self._backstop() if self._backstop else None
+        sumo["backstop_interventions"] = None
+        return {"kidl": kidl, "sumo": sumo}
+
+    def info(self) -> dict[str, Any]:
+        """How the audit counted: tolerance, watched links and signals, junction checks."""
+        return {"speed_tolerance": self.tol, "watched_links": len(self._link),
+                "traffic_lights": len(self._tls_ids),
+                "junction_collisions_checked": self.junction_collisions_checked,
+                "steps": self._steps,
+                "sumo_statistics": {k: v - self._stats0.get(k, 0) for k, v in
+                                    self.reader.teleport_stats(all_stats=True).items()}}
+
+
+def totals(d: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """Both groups of :meth:`Audit.as_dict` added up (teleports per cause too)."""
+    out: dict[str, Any] = {}
+    for group in d.values():
+        for k, v in group.items():
+            if isinstance(v, dict):
+                sub = out.setdefault(k, {})
+                for kk, vv in v.items():
+                    sub[kk] = sub.get(kk, 0) + vv
+            elif isinstance(v, bool) or v is None:
+                out.setdefault(k, v)
+            elif k == "max_speed_ratio":
+                out[k] = max(out.get(k, 0.0), v)
+            else:
+                out[k] = out.get(k, 0) + v
+    return out
+
+
+def _by_type(session: Any, selected: Callable[[str], bool]) -> Callable[[str], bool]:
+    """A vehicle predicate from a vType predicate (asked once per vType)."""
+    cache: dict[str, bool] = {}
+
+    def is_kidl(vid: str) -> bool:
+        t = session.type_of(vid)
+        g = cache.get(t)
+        if g is None:
+            g = cache[t] = bool(selected(t))
+        return g
+    return is_kidl
+
+
+class SafetyObserver:
+    """The audit as a runner observer: ``step()`` after every simulation step, ``as_dict()``
+    -> ``{"safety": {"kidl": ..., "sumo": ..., "audit": info}}``."""
+
+    def __init__(self, audit: Audit) -> None:
+        self.audit = audit
+
+    def step(self) -> None:
+        self.audit.after_step()
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"safety": {**self.audit.as_dict(), "audit": self.audit.info()}}
+
+
+def safety_observer(session: Any, plugin: Any = None) -> SafetyObserver:
+    """Observer factory for :func:`kidl_sumo.runner.run_scenario`: with the plugin, its KIDL
+    vTypes and backstop count; without it, vTypes carrying ``kidl.model``."""
+    audit = Audit.for_plugin(session, plugin) if plugin is not None else Audit(session)
+    return SafetyObserver(audit)

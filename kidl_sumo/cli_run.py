@@ -3,10 +3,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 from .errors import UserInputError
-from .model import load_model
+from .model import ModelContractError, load_model
+from .outputs import dumps_strict
 
 SUMMARY_KEYS = ("scenario", "model", "seed", "status", "steps", "sim_seconds", "wall_seconds",
                 "vehicles_total", "vehicles_controlled", "collisions", "teleports",
@@ -30,11 +32,26 @@ def register(sub: argparse._SubParsersAction) -> None:
                           "the closing rate leaves the model's domain (interventions counted). "
                           "Default: each vType's kidl.failsafe param, else none")
     run.add_argument("--fcd-period", type=float, default=0.1,
-                     help="FCD sampling period [s] (default every step)")
-    run.add_argument("--no-fcd", action="store_true", help="write no fcd.parquet / plot")
-    run.add_argument("--no-progress", action="store_true", help="no progress bar")
+                     help="FCD sampling period [s], positive (default every step)")
+    run.add_argument("--fcd-format", choices=["parts", "parquet"], default="parts",
+                     help="parts (default): SUMO's FCD streamed and cut into closed Parquet "
+                          "parts under fcd/, kept up to the last part if the run is killed; "
+                          "parquet: SUMO's own Parquet writer (fcd.parquet, fastest, written "
+                          "only when SUMO closes, no leader columns)")
+    run.add_argument("--no-fcd", action="store_true", help="write no FCD / plot")
+    run.add_argument("--no-plot", action="store_true", help="no time-space PNG")
+    run.add_argument("--no-progress", action="store_true", help="no progress bar (stderr)")
+    run.add_argument("--gui", action="store_true",
+                     help="watch the run in sumo-gui (TraCI); KIDL vehicles are coloured")
+    run.add_argument("--kidl-vtypes", default=None, metavar="WHICH",
+                     help="which vTypes KIDL drives: comma-separated vType ids and/or vClasses, "
+                          "'all' or 'none' (default: vTypes with a kidl.model param)")
+    run.add_argument("--trust-model", action="store_true",
+                     help="let the model file run operators outside the tensor allowlist "
+                          "(a model file is code: only for files you trust)")
     run.add_argument("--sumo-arg", action="append", default=[], metavar="ARG",
-                     help="extra SUMO option, repeatable, e.g. --sumo-arg=--scale=1.5")
+                     help="extra SUMO option, repeatable, e.g. --sumo-arg=--tripinfo-output="
+                          "trips.xml (relative output paths land in the run folder)")
     run.set_defaults(func=_run)
 
     ins = sub.add_parser("inspect", help="print a model's card (metadata, domain, stability)")
@@ -44,9 +61,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from .runner import RunConfig, run_scenario
-    if args.end is not None and args.end <= 0:
-        raise UserInputError(None, f"--end must be positive, got {args.end}")
+    """Run; the JSON summary is the only thing on stdout (``| jq`` works), logs on stderr."""
+    from .runner import RunConfig, Terminated, check_config, run_scenario
     out = args.out or Path("runs") / args.sumocfg.stem
     sumo_args: list[str] = []
     for a in args.sumo_arg:
@@ -54,12 +70,33 @@ def _run(args: argparse.Namespace) -> int:
     cfg = RunConfig(sumocfg=args.sumocfg, out=out, model=args.model, end=args.end,
                     seed=args.seed, failsafe=args.failsafe, sumo_args=sumo_args,
                     progress=not args.no_progress, write_fcd=not args.no_fcd,
-                    fcd_period=args.fcd_period)
-    summary = run_scenario(cfg)
-    print(json.dumps({k: summary.get(k) for k in SUMMARY_KEYS}, indent=2))
-    print(f"outputs: {out}/summary.json" + ("" if args.no_fcd else
-                                            f", {out}/fcd.parquet, {out}/time_space.png"))
+                    fcd_period=args.fcd_period, fcd_format=args.fcd_format,
+                    plots=not args.no_plot, gui=args.gui, kidl_vtypes=args.kidl_vtypes,
+                    trust_model=args.trust_model)
+    check_config(cfg)
+    try:
+        summary = run_scenario(cfg)
+    except KeyboardInterrupt as exc:
+        _print_summary(exc)
+        print("kidl-sumo: interrupted" + (" (SIGTERM)" if isinstance(exc, Terminated) else ""),
+              file=sys.stderr)
+        return 143 if isinstance(exc, Terminated) else 130
+    except (UserInputError, ModelContractError) as exc:
+        _print_summary(exc)
+        raise
+    except OSError as exc:  # a disk that fills or a folder that vanishes mid-run
+        _print_summary(exc)
+        raise UserInputError(out, f"writing the run's outputs failed: {exc}") from None
+    print(dumps_strict(summary))
+    print(f"kidl-sumo: outputs in {out}", file=sys.stderr)
     return 0
+
+
+def _print_summary(exc: BaseException) -> None:
+    """Print the summary of a run that stopped early (when it got far enough to have one)."""
+    summary = getattr(exc, "summary", None)
+    if summary is not None:
+        print(dumps_strict(summary))
 
 
 def _inspect(args: argparse.Namespace) -> int:

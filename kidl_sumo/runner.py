@@ -1,36 +1,40 @@
-"""Run one SUMO scenario with its KIDL vehicles driven by their models, step by step.
+"""Run one SUMO scenario with its KIDL vehicles driven by their models: a thin loop over the
+plugin (:func:`kidl_sumo.plugin.attach`), plus the run folder.
 
-``run_scenario(RunConfig(...))`` is the library call behind ``kidl-sumo run``. Per step:
+``run_scenario(RunConfig(...))`` is the library call behind ``kidl-sumo run``:
 
-1. vehicles that departed are checked: a vType with ``<param key="kidl.model">`` makes them
-   KIDL vehicles (speed mode 32, or 33 with the ``sumo-safe`` failsafe, chosen per run or per
-   vType with ``<param key="kidl.failsafe" value="sumo-safe"/>``); others stay SUMO's;
-2. (speed, net gap, leader speed) of all KIDL vehicles are read in one pass;
-3. each model computes its vehicles' next speeds in one batched call; speeds are set;
-4. SUMO steps; collisions, failsafe interventions and FCD rows are collected.
+1. the run folder is checked writable and ``summary.json`` written (``status: running``)
+   before SUMO starts; a ``--model`` is loaded and checked once;
+2. SUMO starts (libsumo, or sumo-gui over TraCI) with its own FCD writer streaming into
+   ``fcd/`` and every message going to ``sumo.log``; the plugin attaches;
+3. per step: ``plugin.step()``, ``simulationStep``; the plugin's per-step rows for KIDL
+   vehicles go to ``kidl_steps/`` as closed Parquet parts; ``summary.json`` is refreshed
+   every few seconds (atomic replace);
+4. at the end (completed, failed, Ctrl-C or SIGTERM) the plugin detaches, SUMO closes, the
+   last parts are written and ``summary.json`` gets its final ``status``. A kill -9 leaves
+   ``summary.json`` (``running``, last refresh) and every closed part.
 
-Outputs in ``out``: ``summary.json`` (also written when the run fails or is interrupted, with
-``status``), ``fcd.parquet`` (written in chunks as the run goes) and ``time_space.png``.
+Docs: docs/outputs.md (files, columns, durability, scripting with jq).
 """
 from __future__ import annotations
 
+import contextlib
 import hashlib
+import inspect
 import logging
 import math
-import os
+import signal
+import threading
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Iterator, Sequence
 
-import numpy as np
-
-from .controller import Failsafe, apply_lane_ends, compute_step, count_interventions
 from .errors import UserInputError
-from .files import write_json_atomic
-from .model import CarFollowingModel, load_model
-from .scenario import KIDL_FAILSAFE_PARAM, KIDL_MODEL_PARAM, check_sumocfg, resolve_model_ref
-from .sumo import SumoSession
+from .outputs import (FCD_FORMATS, FcdParquet, FcdParts, PartWriter, RunOutputs, SummaryFile,
+                      SumoLog, has_option, prepare_run_folder, route_sumo_outputs,
+                      sumocfg_outputs)
+from .scenario import check_sumocfg
 
 log = logging.getLogger(__name__)
 
@@ -38,13 +42,11 @@ STEP_LENGTH = 0.1
 """Simulation step [s]; KIDL models were distilled for 0.1 s decisions."""
 FCD_COLUMNS = ("time", "id", "vtype", "lane", "pos", "x", "speed", "accel", "raw_accel", "gap",
                "leader")
-"""Columns of fcd.parquet: time [s], lane position and route position x [m], speed [m/s],
-applied and raw model acceleration [m/s^2] (raw NaN for SUMO-driven vehicles), net gap [m]."""
-SPEED_RESYNC_STEPS = 100
-"""Every this many steps the commanded speeds are checked against SUMO's (summary:
-``speed_cache_mismatches``, 0 when SUMO applied every command unchanged)."""
-FCD_CHUNK_ROWS = 200_000
-"""Rows buffered before a chunk is appended to fcd.parquet."""
+"""Columns of :func:`kidl_sumo.outputs.read_fcd` (the FCD of earlier versions): time [s], lane
+position and route position x [m], speed [m/s], applied and raw model acceleration [m/s^2]
+(raw null for SUMO-driven vehicles), net gap [m], leader id."""
+FCD_PRECISION = 6
+"""Digits after the comma in SUMO's outputs (``--precision``) unless the user sets it."""
 
 
 @dataclass
@@ -56,386 +58,382 @@ class RunConfig:
     model: Path | None = None  # replaces the model of every KIDL vType
     end: float | None = None  # [s]; None: the .sumocfg's end, else until no vehicle is left
     seed: int = 42
-    failsafe: str | None = None  # "none" | "sumo-safe"; None: each vType's kidl.failsafe
+    failsafe: str | None = None  # "none" | "sumo-safe" | "kinematic"; None: per vType
     sumo_args: list[str] = field(default_factory=list)
     progress: bool = False
     write_fcd: bool = True
     fcd_period: float = STEP_LENGTH  # [s]
+    fcd_format: str = "parts"  # "parts" (durable, default) | "parquet" (SUMO's own writer)
     plots: bool = True
     step_length: float = STEP_LENGTH  # [s]
     torch_threads: int = 1
-    """Intra-op threads for model inference during the run (restored afterwards): batches of
-    at most a few thousand rows are fastest on one thread, and extra threads stall badly when
-    the cores are busy (measured: 9 ms vs 0.6 ms per call for 22 rows on a loaded machine)."""
+    """Intra-op threads for model inference during the run (restored afterwards)."""
+    gui: bool = False  # sumo-gui over TraCI
+    backend: str = "libsumo"  # "libsumo" | "traci"
+    kidl_vtypes: str | None = None
+    """Which vTypes are KIDL: None = those with a kidl.model param; "all"; "none"; or a
+    comma-separated list of vType ids and vClasses."""
+    trust_model: bool = False  # let a model file run operators outside the allowlist
+    write_steps: bool = True  # kidl_steps/ (the plugin's per-step rows)
+    summary_refresh_seconds: float = 5.0  # [s wall clock]
+    part_seconds: float = 5.0  # a closed FCD / kidl_steps part at least this often [s wall]
     scripted: dict[str, Callable[[float], float]] = field(default_factory=dict)
     """Vehicles driven by a speed profile: id -> speed [m/s] at time t [s] (e.g. a platoon
-    leader's disturbance); they are commanded like KIDL vehicles (speed mode 32)."""
+    leader's disturbance)."""
 
 
-@dataclass
-class _Group:
-    """KIDL vehicles sharing one model."""
-
-    model: CarFollowingModel
-    path: Path
-    vids: list[str] = field(default_factory=list)
-    bounds: list[tuple[float, ...]] = field(default_factory=list)
-    _array: np.ndarray | None = None
-
-    def add(self, vid: str, bounds: tuple[float, ...]) -> None:
-        self.vids.append(vid)
-        self.bounds.append(bounds)
-        self._array = None
-
-    def remove(self, vid: str) -> None:
-        i = self.vids.index(vid)
-        del self.vids[i], self.bounds[i]
-        self._array = None
-
-    def bounds_array(self) -> np.ndarray:
-        """[n, 6] per vehicle: accel [m/s^2], decel [m/s^2], minGap [m], maxSpeed [m/s],
-        emergencyDecel [m/s^2], 1.0 if the kinematic failsafe applies."""
-        if self._array is None:
-            self._array = np.array(self.bounds, dtype=float).reshape(-1, 6)
-        return self._array
+class Terminated(KeyboardInterrupt):
+    """SIGTERM received: the run stops like on Ctrl-C (status ``interrupted``)."""
 
 
-class _FcdWriter:
-    """Appends FCD rows to a Parquet file in chunks, so a crash keeps what was written."""
+def check_config(cfg: RunConfig) -> None:
+    """Refuse settings that cannot run (one line each), before anything starts."""
+    if not (isinstance(cfg.fcd_period, (int, float)) and math.isfinite(cfg.fcd_period)
+            and cfg.fcd_period > 0):
+        raise UserInputError(None, f"--fcd-period must be a positive number of seconds, "
+                                   f"got {cfg.fcd_period}")
+    if cfg.end is not None and not (math.isfinite(cfg.end) and cfg.end > 0):
+        raise UserInputError(None, f"--end must be a positive number of seconds, got {cfg.end}")
+    if not (math.isfinite(cfg.step_length) and cfg.step_length > 0):
+        raise UserInputError(None, f"step length must be positive, got {cfg.step_length}")
+    if cfg.fcd_format not in FCD_FORMATS:
+        raise UserInputError(None, f"--fcd-format must be one of {', '.join(FCD_FORMATS)}, "
+                                   f"got {cfg.fcd_format!r}")
+    if cfg.backend not in ("libsumo", "traci"):
+        raise UserInputError(None, f"backend must be libsumo or traci, got {cfg.backend!r}")
 
-    def __init__(self, path: Path) -> None:
-        self.path = path
-        self.tmp = path.with_name(path.name + ".partial")
-        self._buf: dict[str, list] = {c: [] for c in FCD_COLUMNS}
-        self._rows = 0
-        self._writer = None
-        self.rows_written = 0
 
-    def add(self, t: float, ids, vtype, lane, pos, x, speed, accel, raw, gap, leader) -> None:
-        n = len(ids)
-        b = self._buf
-        b["time"].append(np.full(n, t))
-        b["id"] += ids
-        b["vtype"] += vtype
-        b["lane"] += lane
-        b["pos"].append(pos)
-        b["x"].append(x)
-        b["speed"].append(speed)
-        b["accel"].append(accel)
-        b["raw_accel"].append(raw)
-        b["gap"].append(gap)
-        b["leader"] += leader
-        self._rows += n
-        if self._rows >= FCD_CHUNK_ROWS:
-            self.flush()
-
-    def flush(self) -> None:
-        if self._rows == 0:
-            return
-        import pyarrow as pa
-        import pyarrow.parquet as pq
-        b = self._buf
-        cols = {c: (np.concatenate(b[c]) if isinstance(b[c][0], np.ndarray) else b[c])
-                for c in FCD_COLUMNS}
-        table = pa.table(cols)
-        if self._writer is None:
-            self._writer = pq.ParquetWriter(str(self.tmp), table.schema)
-        self._writer.write_table(table)
-        self.rows_written += self._rows
-        self._buf = {c: [] for c in FCD_COLUMNS}
-        self._rows = 0
-
-    def close(self) -> None:
-        self.flush()
-        if self._writer is not None:
-            self._writer.close()
-            os.replace(self.tmp, self.path)
+def load_override_model(path: Path, trust: bool):
+    """Load and check a ``--model`` once (the plugin gets the loaded object)."""
+    from .model import load_model
+    path = Path(path)
+    if not path.is_file():
+        raise UserInputError(path, "model file not found")
+    if "trust" in inspect.signature(load_model).parameters:
+        return load_model(path, trust=trust)
+    return load_model(path)
 
 
 def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()[:16]
 
 
-class _Stats:
-    """Running statistics for the summary."""
+@contextlib.contextmanager
+def sigterm_as_interrupt() -> Iterator[None]:
+    """While inside, SIGTERM raises :class:`Terminated` in the main thread (like Ctrl-C)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    def handler(signum, frame):  # noqa: ANN001
+        raise Terminated()
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
-    def __init__(self) -> None:
-        self.speed_sum = 0.0
-        self.speed_sq = 0.0
-        self.speed_n = 0
-        self.min_gap = math.inf
-        self.min_speed = math.inf
-        self.collisions: list[dict[str, Any]] = []
-        self.colliding_pairs: set[tuple[str, str]] = set()
-        self.clamped = 0
-        self.interventions = 0
-        self.teleports = 0
-        self.speed_resyncs = 0
-        self.lane_end_stops = 0  # vehicle-steps where a lane end acted as a standing leader
-        self.vehicle_steps = 0  # controlled vehicle-steps
-        self.kinematic_vehicle_steps = 0
-        self.safe_vehicle_steps = 0  # of which under the sumo-safe failsafe
+
+def open_outputs(cfg: RunConfig, out: Path | None) -> tuple[RunOutputs, list[str]]:
+    """The run folder's writers and SUMO's arguments for them (FCD, log, pass-through)."""
+    args, routed = route_sumo_outputs(cfg.sumo_args, out)
+    outputs = RunOutputs(out=out, sumo_outputs={**sumocfg_outputs(Path(cfg.sumocfg)), **routed})
+    if not has_option(args, "--precision"):
+        args += ["--precision", str(FCD_PRECISION)]
+    if out is None:
+        return outputs, args
+    if not has_option(args, "--log", "-l", "--message-log"):
+        outputs.sumo_log = SumoLog(out / "sumo.log")
+        args += outputs.sumo_log.sumo_args
+    if cfg.write_fcd and not has_option(args, "--fcd-output"):
+        period = None if abs(cfg.fcd_period - cfg.step_length) < 1e-9 else cfg.fcd_period
+        if cfg.fcd_format == "parts":
+            outputs.fcd = FcdParts(out / "fcd", period, part_seconds=cfg.part_seconds,
+                                   x_offsets={})
+        else:
+            outputs.fcd = FcdParquet(out / "fcd.parquet", period)
+        args += outputs.fcd.sumo_args
+    if cfg.write_steps:
+        outputs.steps = PartWriter(out / "kidl_steps", part_seconds=cfg.part_seconds)
+    return outputs, args
+
+
+def _base_summary(cfg: RunConfig) -> dict[str, Any]:
+    return {"scenario": str(cfg.sumocfg), "seed": cfg.seed, "status": "starting",
+            "failsafe": cfg.failsafe or "per vType", "step_length": cfg.step_length,
+            "config": {k: v for k, v in asdict(cfg).items() if k != "scripted"},
+            "scripted_vehicles": sorted(cfg.scripted)}
+
+
+def _attach(sim, cfg: RunConfig, model):
+    """The plugin on this simulation, with the run's choices; the runner calls its step()."""
+    from .plugin import attach
+    return attach(sim.conn, model=model if model is not None else cfg.model,
+                  failsafe=cfg.failsafe, kidl_vtypes=cfg.kidl_vtypes,
+                  base_dir=Path(cfg.sumocfg).resolve().parent, trust_model=cfg.trust_model,
+                  record=cfg.out is not None and cfg.write_steps, listener=False,
+                  color="model" if cfg.gui else None)
+
+
+class _Traffic:
+    """What the runner itself counts over all vehicles: departures, collisions (once per
+    pair), teleports, the smallest gap a KIDL vehicle had to its leader, route lengths (for
+    the ring plot), and the scripted vehicles' speed profiles."""
+
+    SCRIPTED_SPEED_MODE = 32  # the command is applied unchanged
+
+    def __init__(self, sim, cfg: RunConfig, want_routes: bool,
+                 x_offsets: dict[str, float] | None = None) -> None:
+        self.sim = sim
+        self.x_offsets = x_offsets  # vehicle -> route position at departure [m] (FCD x)
+        self.cfg = cfg
+        self.want_routes = want_routes
         self.departed = 0
-        self.controlled: set[str] = set()
-        self.steps = 0
+        self.pairs: set[tuple[str, str]] = set()
+        self.events: list[dict[str, Any]] = []
+        self.teleports = 0
+        self.min_gap = math.inf
+        self.routes: dict[str, dict[str, Any]] = {}
+        self.scripted_live: list[str] = []
 
-    def add_speeds(self, v: np.ndarray) -> None:
-        if v.size:
-            self.speed_sum += float(v.sum())
-            self.speed_sq += float((v * v).sum())
-            self.speed_n += v.size
-            self.min_speed = min(self.min_speed, float(v.min()))
+    def before_step(self) -> None:
+        """Command the scripted vehicles for the coming step."""
+        if self.scripted_live:
+            import numpy as np
+            t_next = self.sim.time + self.sim.dt
+            self.sim.command(self.scripted_live, np.array(
+                [max(0.0, self.cfg.scripted[v](t_next)) for v in self.scripted_live]))
 
-    @property
-    def mean_speed(self) -> float:
-        return self.speed_sum / self.speed_n if self.speed_n else float("nan")
+    def after_step(self) -> None:
+        sim = self.sim
+        for vid in sim.departed():
+            self.departed += 1
+            if vid in self.cfg.scripted:
+                sim.take(vid, self.SCRIPTED_SPEED_MODE)
+                self.scripted_live.append(vid)
+            if self.x_offsets is not None:
+                self.x_offsets[vid] = sim.route_position(vid)
+            if self.want_routes:
+                rid = sim.route_id(vid)
+                if rid not in self.routes:
+                    length, loops = sim.route_length(vid)
+                    self.routes[rid] = {"length": length, "loops": loops}
+        if self.scripted_live:
+            gone = set(sim.arrived())
+            if gone:
+                self.scripted_live = [v for v in self.scripted_live if v not in gone]
+        for c in sim.collisions():
+            pair = (c["collider"], c["victim"])
+            if pair not in self.pairs:  # with collision action warn a crash persists
+                self.pairs.add(pair)
+                if len(self.events) < 100:
+                    self.events.append({"time": round(sim.time, 3), **c})
+        self.teleports += sim.teleports()
 
-    @property
-    def speed_std(self) -> float:
-        if not self.speed_n:
-            return float("nan")
-        m = self.mean_speed
-        return math.sqrt(max(self.speed_sq / self.speed_n - m * m, 0.0))
+    def add_records(self, rec: dict[str, Any] | None) -> None:
+        if not rec:
+            return
+        import numpy as np
+        kind = np.asarray(rec["obstacle"], dtype=object)
+        gap = np.asarray(rec["obstacle_gap"], dtype=float)[kind == "leader"]
+        gap = gap[np.isfinite(gap)]
+        if gap.size:
+            self.min_gap = min(self.min_gap, float(gap.min()))
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"vehicles_total": self.departed, "collisions": len(self.pairs),
+                "collision_events": list(self.events), "teleports": self.teleports,
+                "min_gap": self.min_gap if math.isfinite(self.min_gap) else None,
+                "routes": dict(self.routes)}
 
 
-def _load_groups(sim: SumoSession, cfg: RunConfig) -> dict[str, _Group]:
-    """Map KIDL vType id -> group, loading each model file once (contract checked)."""
-    groups_by_path: dict[Path, _Group] = {}
-    by_type: dict[str, _Group] = {}
-    override = None
-    if cfg.model is not None:
-        override = Path(cfg.model).resolve()
-        if not override.is_file():
-            raise UserInputError(cfg.model, "model file not found")
-    for type_id in sim.type_ids():
-        ref = sim.type_param(type_id, KIDL_MODEL_PARAM)
-        if not ref:
-            continue
-        path = override or resolve_model_ref(ref, Path(cfg.sumocfg).resolve().parent,
-                                             f"{cfg.sumocfg} (vType {type_id})")
-        if path not in groups_by_path:
-            groups_by_path[path] = _Group(model=load_model(path), path=path)
-        by_type[type_id] = groups_by_path[path]
-    return by_type
+Observer = Any
+"""An object with ``step()`` (called after every simulationStep) and ``as_dict()`` (merged
+into the summary at every refresh), e.g. the safety audit: ``lambda sim: Audit(sim)``."""
 
 
-def _type_failsafe(sim: SumoSession, cfg: RunConfig, type_id: str) -> Failsafe:
-    value = sim.type_param(type_id, KIDL_FAILSAFE_PARAM) or Failsafe.NONE.value
-    try:
-        return Failsafe.parse(value)
-    except ValueError as exc:
-        raise UserInputError(cfg.sumocfg, f"vType {type_id}: {KIDL_FAILSAFE_PARAM}: {exc}")
+def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None, *,
+                 observers: Sequence[Callable[[Any], Observer]] = ()) -> dict[str, Any]:
+    """Run the scenario; return the summary (also written to ``cfg.out/summary.json``).
 
-
-def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None
-                 ) -> dict[str, Any]:
-    """Run the scenario; return the summary (also written to ``cfg.out/summary.json``)."""
-    forced_failsafe = Failsafe.parse(cfg.failsafe) if cfg.failsafe is not None else None
+    ``observers``: factories called with the started :class:`~kidl_sumo.sumo.SumoSession`;
+    each observer's ``as_dict()`` is merged into the summary (``{"safety": {...}}``)."""
+    check_config(cfg)
     files = check_sumocfg(cfg.sumocfg)
-    out = Path(cfg.out) if cfg.out is not None else None
-    if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
+    out = prepare_run_folder(Path(cfg.out)) if cfg.out is not None else None
+    model = load_override_model(cfg.model, cfg.trust_model) if cfg.model is not None else None
+    outputs, sumo_args = open_outputs(cfg, out)
+    summary = SummaryFile(out / "summary.json" if out is not None else None, _base_summary(cfg),
+                          refresh_seconds=cfg.summary_refresh_seconds)
+    summary.data["outputs"] = outputs.listing()
+    for part in (outputs.fcd, outputs.steps, outputs.sumo_log):
+        if part is not None:
+            summary.add_source(part.as_dict)
     started = time.perf_counter()
-    stats = _Stats()
-    summary: dict[str, Any] = {"scenario": str(cfg.sumocfg), "seed": cfg.seed,
-                               "failsafe": cfg.failsafe or "per vType", "status": "starting"}
-    if cfg.model is not None:
-        load_model(cfg.model)  # refuse a bad --model before SUMO starts
-    route_info: dict[str, tuple[float, bool]] = {}
-    import torch
-    threads_before = torch.get_num_threads()
-    fcd = _FcdWriter(out / "fcd.parquet") if (out is not None and cfg.write_fcd) else None
-    sim = SumoSession(cfg.sumocfg, step_length=cfg.step_length, seed=cfg.seed, end=cfg.end,
-                      extra_args=cfg.sumo_args)
-    bar = None
+    end = cfg.end if cfg.end is not None else files.end
+    progress = _Progress(cfg, end)
+    state: dict[str, Any] = {"steps": 0, "sim_seconds": 0.0}
+    summary.add_source(lambda: {**state, "wall_seconds": round(time.perf_counter() - started, 3)})
+    sim = plugin = None
+    error: BaseException | None = None
+    with sigterm_as_interrupt():
+        try:
+            summary.write(status="running")
+            from .sumo import SumoSession
+            sim = SumoSession(cfg.sumocfg, step_length=cfg.step_length, seed=cfg.seed,
+                              end=cfg.end, extra_args=sumo_args, backend=cfg.backend,
+                              gui=cfg.gui)
+            summary.data["sumo_args"] = sim.args
+            traffic = _Traffic(sim, cfg, want_routes=out is not None and cfg.plots
+                               and outputs.fcd is not None,
+                               x_offsets=getattr(outputs.fcd, "x_offsets", None))
+            summary.add_source(traffic.as_dict)
+            plugin = _attach(sim, cfg, model)
+            summary.add_source(lambda: _plugin_summary(plugin))
+            watchers = [make(sim) for make in observers]
+            for w in watchers:
+                summary.add_source(w.as_dict)
+            _loop(sim, plugin, traffic, watchers, outputs, summary, state, progress, on_step,
+                  end)
+            summary.data["status"] = "completed"
+        except KeyboardInterrupt as exc:  # Ctrl-C and SIGTERM (Terminated)
+            summary.data["status"] = "interrupted"
+            summary.data["signal"] = "SIGTERM" if isinstance(exc, Terminated) else "SIGINT"
+            error = exc
+        except BaseException as exc:
+            summary.data["status"] = "failed"
+            summary.data["error"] = str(exc) or type(exc).__name__
+            error = exc
+        finally:
+            _finish(sim, plugin, outputs, summary, state, progress)
+    if error is not None:
+        with contextlib.suppress(Exception):
+            error.summary = summary.data  # type: ignore[attr-defined]  (printed by the CLI)
+        raise error
+    if out is not None and cfg.plots and outputs.fcd is not None and outputs.fcd.rows:
+        try:
+            png = _plot(cfg, out, outputs, summary.data.get("routes") or {})
+            summary.data["outputs"]["time_space_png"] = str(png)
+            summary.data["time_space_png"] = str(png)
+        except Exception as exc:  # a plot must not fail a finished run
+            log.warning("time-space plot failed: %s", exc)
+        summary.write()
+    return summary.data
+
+
+def _plugin_summary(plugin) -> dict[str, Any]:
+    models = plugin.models
+    return {**plugin.stats.as_dict(), "models": models,
+            "model": ", ".join(sorted({m["path"] for m in models.values() if m["path"]}))
+            or None}
+
+
+def _loop(sim, plugin, traffic: _Traffic, watchers: list, outputs: RunOutputs,
+          summary: SummaryFile, state: dict, progress: "_Progress",
+          on_step: Callable[[float], None] | None, end: float | None) -> None:
+    """Step until the end time or until no vehicle is left."""
+    steps = 0
+    record = outputs.steps is not None
+    mark = getattr(outputs.fcd, "mark_ready", None)
+    while True:
+        t = sim.time
+        if end is not None and t >= end - 1e-9:
+            break
+        if steps > 0 and not sim.expects_more():
+            break
+        plugin.step()
+        traffic.before_step()
+        sim.step()
+        steps += 1
+        traffic.after_step()
+        for w in watchers:
+            w.step()
+        if record:
+            rec = plugin.drain_records()
+            traffic.add_records(rec)
+            outputs.steps.add(rec)
+        state["steps"] = steps
+        if steps % 20 == 0:
+            if mark is not None:
+                mark()
+            t = sim.time
+            state["sim_seconds"] = round(t, 6)
+            if summary.maybe_refresh() and outputs.sumo_log is not None:
+                outputs.sumo_log.count()
+            progress.update(t)
+        if on_step is not None:
+            on_step(sim.time)
+    state["sim_seconds"] = round(sim.time, 6)
+
+
+def _finish(sim, plugin, outputs: RunOutputs, summary: SummaryFile, state: dict,
+            progress: "_Progress") -> None:
+    """Detach, close SUMO, close every writer, write the final summary: each step runs even
+    when an earlier one fails (the first failure is recorded)."""
+    def attempt(what: str, fn: Callable[[], Any]) -> None:
+        try:
+            fn()
+        except BaseException as exc:  # keep closing; the summary says what broke
+            log.warning("%s failed: %s", what, exc)
+            if summary.data.get("status") == "completed":
+                summary.data["status"] = "failed"
+            summary.data.setdefault("error", f"{what}: {exc}")
+
+    progress.close()
+    if sim is not None and getattr(sim, "_open", True):
+        with contextlib.suppress(Exception):
+            state["sim_seconds"] = round(sim.time, 6)
+    if plugin is not None:
+        if outputs.steps is not None:
+            attempt("kidl_steps", lambda: outputs.steps.add(plugin.drain_records()))
+        if sim is not None and getattr(sim, "_open", False):
+            attempt("detaching the plugin", plugin.detach)
+    if sim is not None:
+        attempt("closing SUMO", sim.close)
+    if outputs.steps is not None:
+        attempt("kidl_steps", outputs.steps.close)
+    if outputs.fcd is not None:
+        attempt("FCD", outputs.fcd.close)
+    if outputs.sumo_log is not None:
+        attempt("sumo.log", outputs.sumo_log.finish)
     try:
-        torch.set_num_threads(max(1, cfg.torch_threads))
-        by_type = _load_groups(sim, cfg)
-        failsafe_of = {t: forced_failsafe or _type_failsafe(sim, cfg, t) for t in by_type}
-        summary["failsafes"] = {t: f.value for t, f in failsafe_of.items()}
-        safe_vids: set[str] = set()
-        lane_end_zone = sim.lane_end_zone() if by_type else frozenset()
-        groups = list({id(g): g for g in by_type.values()}.values())
-        summary["model"] = ", ".join(sorted({str(g.path) for g in groups})) or None
-        summary["models"] = {t: {"path": str(g.path), "name": g.model.name,
-                                 "sha256": _sha256(g.path)} for t, g in by_type.items()}
-        end = cfg.end if cfg.end is not None else files.end
-        dt = sim.dt
-        fcd_every = max(1, int(round(cfg.fcd_period / dt)))
+        summary.write()
+    except OSError as exc:
+        summary.data.setdefault("error", f"writing summary.json: {exc}")
+        if summary.data.get("status") == "completed":
+            summary.data["status"] = "failed"
+        log.error("could not write summary.json: %s", exc)
+
+
+def _plot(cfg: RunConfig, out: Path, outputs: RunOutputs, routes: dict) -> Path:
+    from .plots import time_space_diagram
+    loops = [r["length"] for r in routes.values() if r.get("loops")]
+    fcd_path = outputs.fcd.folder if isinstance(outputs.fcd, FcdParts) else outputs.fcd.path
+    return time_space_diagram(fcd_path, out / "time_space.png",
+                              wrap_length=max(loops) if loops else None,
+                              title=Path(cfg.sumocfg).stem)
+
+
+class _Progress:
+    """A tqdm bar on stderr over simulated seconds (only when asked)."""
+
+    def __init__(self, cfg: RunConfig, end: float | None) -> None:
+        self.bar = None
         if cfg.progress:
             from tqdm import tqdm
-            bar = tqdm(total=end, unit="sim s", desc=Path(cfg.sumocfg).name,
-                       bar_format="{l_bar}{bar}| {n:.0f}/{total_fmt} s [{elapsed}<{remaining}]")
-        bounds: dict[str, tuple[float, ...]] = {}
-        x_offset: dict[str, float] = {}
-        raw_by_vid: dict[str, float] = {}
-        scripted_live: list[str] = []
-        summary["status"] = "running"
-        while True:
-            if end is not None and sim.time >= end - 1e-9:
-                break
-            if stats.steps > 0 and not sim.expects_more():
-                break
-            # --- control: read, predict, command -------------------------------------
-            commanded: list[tuple[list[str], np.ndarray]] = []
-            for g in groups:
-                if not g.vids:
-                    continue
-                b = g.bounds_array()
-                stats.vehicle_steps += len(g.vids)
-                stats.kinematic_vehicle_steps += int(np.count_nonzero(b[:, 5]))
-                st = sim.read_leader_states(g.vids, b[:, 2])
-                if lane_end_zone:
-                    ends = np.full(len(g.vids), np.nan)
-                    for i, lane in enumerate(sim.lanes(g.vids)):
-                        if lane in lane_end_zone:
-                            ends[i] = sim.lane_end_distance(g.vids[i])
-                    stats.lane_end_stops += apply_lane_ends(st.gap, st.leader_speed, ends,
-                                                            g.model.domain.s[1])
-                cmd = compute_step(g.model, st.speed, st.gap, st.leader_speed,
-                                   accel_max=b[:, 0], decel_max=b[:, 1], max_speed=b[:, 3],
-                                   dt=dt, kinematic=b[:, 5] > 0, emergency_decel=b[:, 4])
-                stats.interventions += cmd.interventions
-                sim.set_speeds(g.vids, cmd.v_next)
-                stats.clamped += cmd.clamped
-                gaps = st.gap[~np.isnan(st.gap)]
-                if gaps.size:
-                    stats.min_gap = min(stats.min_gap, float(gaps.min()))
-                if fcd is not None:
-                    raw_by_vid.update(zip(g.vids, cmd.raw_accel.tolist()))
-                commanded.append((list(g.vids), cmd.v_next))
-            if scripted_live:
-                t_next = sim.time + dt
-                sim.set_speeds(scripted_live, np.array([max(0.0, cfg.scripted[v](t_next))
-                                                        for v in scripted_live]))
-            sim.step()
-            stats.steps += 1
-            # --- bookkeeping ------------------------------------------------------------
-            for vid in sim.arrived():
-                sim.forget(vid)
-                for g in groups:
-                    if vid in bounds and vid in g.vids:
-                        g.remove(vid)
-                bounds.pop(vid, None)
-                safe_vids.discard(vid)
-                if vid in scripted_live:
-                    scripted_live.remove(vid)
-                x_offset.pop(vid, None)
-                raw_by_vid.pop(vid, None)
-            if safe_vids:
-                for vids, v_cmd in commanded:
-                    keep = [i for i, v in enumerate(vids) if v in safe_vids]
-                    if keep:
-                        stats.safe_vehicle_steps += len(keep)
-                        actual = sim.speeds([vids[i] for i in keep])
-                        stats.interventions += count_interventions(v_cmd[keep], actual)
-            for vid in sim.departed():
-                stats.departed += 1
-                type_id = sim.type_of(vid)
-                if fcd is not None:
-                    rid = sim.route_id(vid)
-                    if rid not in route_info:
-                        route_info[rid] = sim.route_length(vid)
-                    x_offset[vid] = sim.route_position(vid)
-                if vid in cfg.scripted:
-                    sim.take_control(vid)
-                    scripted_live.append(vid)
-                    continue
-                g = by_type.get(type_id)
-                if g is None:
-                    continue
-                tb = sim.type_bounds(type_id)
-                kinematic = failsafe_of[type_id] is Failsafe.KINEMATIC
-                bounds[vid] = (tb.accel, tb.decel, tb.min_gap, tb.max_speed, tb.emergency_decel,
-                               1.0 if kinematic else 0.0)
-                sumo_safe = failsafe_of[type_id] is Failsafe.SUMO_SAFE
-                sim.take_control(vid, sumo_safe=sumo_safe)
-                if sumo_safe:
-                    safe_vids.add(vid)
-                g.add(vid, bounds[vid])
-                stats.controlled.add(vid)
-            for c in sim.collisions():
-                pair = (c["collider"], c["victim"])
-                if pair not in stats.colliding_pairs:  # with action warn a crash persists
-                    stats.colliding_pairs.add(pair)
-                    stats.collisions.append({"time": round(sim.time, 3), **c})
-            stats.teleports += sim.teleports()
-            sim.invalidate_speeds(sim.teleported())
-            if stats.steps % SPEED_RESYNC_STEPS == 0:
-                stats.speed_resyncs += sim.resync_speeds()
-            if fcd is not None and stats.steps % fcd_every == 0:
-                rows = sim.read_fcd()
-                stats.add_speeds(rows.speed)
-                x = np.array([x_offset.get(v, 0.0) for v in rows.ids]) + rows.odometer
-                raw = np.array([raw_by_vid.get(v, np.nan) for v in rows.ids])
-                fcd.add(sim.time, rows.ids, rows.vtype, rows.lane, rows.pos, x, rows.speed,
-                        rows.accel, raw, rows.gap, rows.leader)
-            elif fcd is None:
-                for _, v_cmd in commanded:
-                    stats.add_speeds(v_cmd)
-            if bar is not None:
-                if stats.steps % 50 == 0:
-                    bar.n = sim.time
-                    bar.refresh()
-            if on_step is not None:
-                on_step(sim.time)
-        summary["status"] = "completed"
-    except KeyboardInterrupt:
-        summary["status"] = "interrupted"
-        raise
-    except Exception as exc:
-        summary["status"] = "failed"
-        summary["error"] = str(exc)
-        raise
-    finally:
-        torch.set_num_threads(threads_before)
-        sim_time = sim.time if sim._open else None
-        sim.close()
-        if bar is not None:
-            bar.close()
-        if fcd is not None:
-            fcd.close()
-        wall = time.perf_counter() - started
-        summary.update({
-            "steps": stats.steps,
-            "step_length": cfg.step_length,
-            "sim_seconds": round(stats.steps * cfg.step_length, 6) if sim_time is None
-            else round(sim_time, 6),
-            "wall_seconds": round(wall, 3),
-            "vehicles_total": stats.departed,
-            "vehicles_controlled": len(stats.controlled),
-            "collisions": len(stats.collisions),
-            "collision_events": stats.collisions[:100],
-            "teleports": stats.teleports,
-            "speed_cache_mismatches": stats.speed_resyncs,
-            "mean_speed": stats.mean_speed,
-            "speed_std": stats.speed_std,
-            "min_speed": stats.min_speed if stats.speed_n else None,
-            "negative_speeds": bool(stats.speed_n and stats.min_speed < 0),
-            "min_gap": stats.min_gap if math.isfinite(stats.min_gap) else None,
-            "clamped_inputs": stats.clamped,
-            "lane_end_vehicle_steps": stats.lane_end_stops,
-            "failsafe_interventions": stats.interventions,
-            "failsafe_intervention_share": (
-                stats.interventions / (stats.safe_vehicle_steps + stats.kinematic_vehicle_steps)
-                if stats.safe_vehicle_steps + stats.kinematic_vehicle_steps else 0.0),
-            "controlled_vehicle_steps": stats.vehicle_steps,
-            "fcd_rows": fcd.rows_written if fcd is not None else 0,
-            "sumo_args": sim.args,
-            "config": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items()
-                       if k != "scripted"},
-            "scripted_vehicles": sorted(cfg.scripted),
-        })
-        if out is not None:
-            loops = {rid: {"length": L, "loops": lp} for rid, (L, lp) in route_info.items()}
-            summary["routes"] = loops
-            write_json_atomic(out / "summary.json", summary)
-    if out is not None and fcd is not None and cfg.plots and fcd.rows_written:
-        from .plots import time_space_diagram
-        loop_lengths = [r["length"] for r in summary["routes"].values() if r["loops"]]
-        png = time_space_diagram(out / "fcd.parquet", out / "time_space.png",
-                                 wrap_length=max(loop_lengths) if loop_lengths else None,
-                                 title=Path(cfg.sumocfg).stem)
-        summary["time_space_png"] = str(png)
-        write_json_atomic(out / "summary.json", summary)
-    return summary
+            self.bar = tqdm(total=end, unit="sim s", desc=Path(cfg.sumocfg).name,
+                            bar_format="{l_bar}{bar}| {n:.0f}/{total_fmt} s "
+                                       "[{elapsed}<{remaining}]")
+
+    def update(self, t: float) -> None:
+        if self.bar is not None:
+            self.bar.n = t
+            self.bar.refresh()
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+            self.bar = None

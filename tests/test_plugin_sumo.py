@@ -1,0 +1,291 @@
+"""The plugin in real SUMO: signals, right of way, lane drops, speed limits, both backends,
+detach. Tiny networks built with netconvert from plain XML in tmp folders."""
+from __future__ import annotations
+
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, write_constant_model
+import kidl_sumo
+from kidl_sumo.sumo import SPEED_MODE_BACKSTOP, SPEED_MODE_SUMO_DEFAULT, _import_libsumo
+
+pytestmark = pytest.mark.sumo
+
+KIDL = ROOT / "models" / "kidl.pt"
+SUMO_ARGS = ["--step-length", "0.1", "--step-method.ballistic", "true",
+             "--collision.check-junctions", "true", "--collision.action", "warn",
+             "--collision.mingap-factor", "0", "--no-step-log", "true",
+             "--duration-log.disable", "true", "--no-warnings", "true"]
+
+
+def _net(folder: Path, nodes: str, edges: str, connections: str = "", name: str = "net"
+         ) -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / f"{name}.nod.xml").write_text(f"<nodes>{nodes}</nodes>")
+    (folder / f"{name}.edg.xml").write_text(f"<edges>{edges}</edges>")
+    cmd = ["netconvert", "-n", f"{name}.nod.xml", "-e", f"{name}.edg.xml",
+           "-o", f"{name}.net.xml", "--no-turnarounds", "true", "--no-warnings", "true"]
+    if connections:
+        (folder / f"{name}.con.xml").write_text(f"<connections>{connections}</connections>")
+        cmd += ["-x", f"{name}.con.xml"]
+    subprocess.run(cmd, cwd=folder, check=True, capture_output=True)
+    return folder / f"{name}.net.xml"
+
+
+def _cfg(folder: Path, net: Path, routes: str, end: float) -> Path:
+    (folder / "r.rou.xml").write_text(f"<routes>{routes}</routes>")
+    cfg = folder / "s.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{net}"/>'
+                   f'<route-files value="r.rou.xml"/></input><time><end value="{end:g}"/>'
+                   f'</time></configuration>')
+    return cfg
+
+
+KIDL_TYPE = (f'<vType id="kidl" length="5" minGap="2" accel="2.6" decel="4.5" '
+             f'emergencyDecel="9" maxSpeed="40" speedFactor="1" speedDev="0">'
+             f'<param key="kidl.model" value="{KIDL}"/></vType>')
+
+
+def _start(cfg: Path, seed: int = 42):
+    libsumo = _import_libsumo()
+    libsumo.start(["sumo", "-c", str(cfg), "--seed", str(seed)] + SUMO_ARGS)
+    return libsumo
+
+
+def _red_light_scenario(tmp_path: Path) -> Path:
+    net = _net(tmp_path, '<node id="w" x="-400" y="0"/><node id="c" x="0" y="0" '
+                         'type="traffic_light"/><node id="e" x="300" y="0"/>'
+                         '<node id="s" x="0" y="-300"/>',
+               '<edge id="wc" from="w" to="c" numLanes="1" speed="15"/>'
+               '<edge id="ce" from="c" to="e" numLanes="1" speed="15"/>'
+               '<edge id="sc" from="s" to="c" numLanes="1" speed="15"/>')
+    return _cfg(tmp_path, net, KIDL_TYPE + '<route id="r" edges="wc ce"/>'
+                '<vehicle id="car" type="kidl" route="r" depart="0" departPos="100" '
+                'departSpeed="14"/>', 60)
+
+
+def test_car_at_14_mps_stops_before_a_red_light(tmp_path):
+    """The stop line of a red signal is a standing leader: the car stops before it, on its
+    own (SUMO's red-light backstop never acts), at no speed above the lane's limit."""
+    cfg = _red_light_scenario(tmp_path)
+    sumo = _start(cfg)
+    try:
+        tls = sumo.trafficlight
+        tls.setRedYellowGreenState("c", "r" * len(tls.getRedYellowGreenState("c")))
+        plugin = kidl_sumo.attach(sumo, record=True)
+        line = sumo.lane.getLength("wc_0")
+        v_max, pos_max, lanes, over = 0.0, 0.0, set(), 0
+        for _ in range(400):
+            sumo.simulationStep()
+            if "car" in sumo.vehicle.getIDList():
+                lanes.add(sumo.vehicle.getLaneID("car"))
+                pos_max = max(pos_max, sumo.vehicle.getLanePosition("car"))
+                v = sumo.vehicle.getSpeed("car")
+                v_max = max(v_max, v)
+                over += v > 1.05 * sumo.vehicle.getAllowedSpeed("car") + 1e-9
+        v_end = sumo.vehicle.getSpeed("car")
+        rec = plugin.drain_records()
+        stats = plugin.stats
+        plugin.detach()
+    finally:
+        sumo.close()
+    assert lanes == {"wc_0"}  # never entered the junction
+    assert v_end < 0.01 and line - 8.0 < pos_max < line  # stopped just before the line
+    assert v_max <= 15.0 + 1e-6 and over == 0
+    assert "red_light" in rec["obstacle"] and stats.obstacle_steps["red_light"] > 0
+    assert stats.backstop_actions == 0  # the model braked, not SUMO
+
+
+def _yield_scenario(tmp_path: Path, foe: bool) -> Path:
+    net = _net(tmp_path, '<node id="w" x="-300" y="0"/><node id="c" x="0" y="0" '
+                         'type="priority"/><node id="e" x="300" y="0"/>'
+                         '<node id="s" x="0" y="-300"/><node id="n" x="0" y="300"/>',
+               '<edge id="wc" from="w" to="c" priority="3" numLanes="1" speed="13.9"/>'
+               '<edge id="ce" from="c" to="e" priority="3" numLanes="1" speed="13.9"/>'
+               '<edge id="sc" from="s" to="c" priority="1" numLanes="1" speed="13.9"/>'
+               '<edge id="cn" from="c" to="n" priority="1" numLanes="1" speed="13.9"/>')
+    foe_xml = ('<vehicle id="foe" type="sumo" route="major" depart="0" departPos="180" '
+               'departSpeed="13.9"/>' if foe else "")
+    return _cfg(tmp_path, net, KIDL_TYPE + '<vType id="sumo" length="5" minGap="2" '
+                'speedDev="0"/><route id="major" edges="wc ce"/><route id="minor" '
+                'edges="sc cn"/>' + foe_xml + '<vehicle id="car" type="kidl" route="minor" '
+                'depart="0" departPos="180" departSpeed="10"/>', 60)
+
+
+def _yield_run(cfg: Path, kidl_vtypes=None) -> dict:
+    sumo = _start(cfg)
+    out = {"car_enter": None, "foe_leave": None, "collisions": 0, "car_v_min": 99.0}
+    try:
+        plugin = kidl_sumo.attach(sumo, record=True, kidl_vtypes=kidl_vtypes)
+        kinds = []
+        for _ in range(400):
+            sumo.simulationStep()
+            t = sumo.simulation.getTime()
+            out["collisions"] += sumo.simulation.getCollidingVehiclesNumber()
+            ids = sumo.vehicle.getIDList()
+            if "car" in ids:
+                road = sumo.vehicle.getRoadID("car")
+                if road == "sc":
+                    out["car_v_min"] = min(out["car_v_min"], sumo.vehicle.getSpeed("car"))
+                if road.startswith(":") and out["car_enter"] is None:
+                    out["car_enter"] = t
+            if "foe" in ids and sumo.vehicle.getRoadID("foe") == "ce" and out["foe_leave"] is None:
+                out["foe_leave"] = t
+            rec = plugin.drain_records()
+            if rec:
+                kinds += rec["obstacle"]
+        out["yield_steps"] = kinds.count("yield")
+        out["backstop"] = plugin.stats.backstop_actions
+        plugin.detach()
+    finally:
+        sumo.close()
+    return out
+
+
+def test_car_at_a_priority_junction_waits_for_the_foe(tmp_path):
+    """On the minor road the car stops at the stop line while the major-road car passes,
+    then goes; with no foe it drives through without stopping."""
+    waited = _yield_run(_yield_scenario(tmp_path / "foe", foe=True))
+    assert waited["collisions"] == 0
+    assert waited["foe_leave"] is not None and waited["car_enter"] is not None
+    assert waited["car_enter"] > waited["foe_leave"] - 1.0  # the foe crossed first
+    assert waited["yield_steps"] > 0
+    free = _yield_run(_yield_scenario(tmp_path / "free", foe=False))
+    assert free["collisions"] == 0 and free["car_enter"] is not None
+    assert free["car_enter"] < waited["car_enter"]
+    assert waited["car_v_min"] < free["car_v_min"]
+
+
+def _lane_drop_scenario(tmp_path: Path) -> Path:
+    net = _net(tmp_path, '<node id="a" x="0" y="0"/><node id="b" x="600" y="0" '
+                         'type="priority"/><node id="c" x="1200" y="0"/>',
+               '<edge id="ab" from="a" to="b" numLanes="2" speed="25"/>'
+               '<edge id="bc" from="b" to="c" numLanes="1" speed="25"/>',
+               '<connection from="ab" to="bc" fromLane="0" toLane="0"/>')
+    flows = ('<flow id="main" type="sumo" route="r" begin="0" end="60" period="3" '
+             'departLane="0" departSpeed="max"/>'
+             '<flow id="drop" type="kidl" route="r" begin="0" end="60" period="6" '
+             'departLane="1" departSpeed="max"/>')
+    return _cfg(tmp_path, net, KIDL_TYPE + '<vType id="sumo" length="5" minGap="2" '
+                'speedDev="0"/><route id="r" edges="ab bc"/>' + flows, 200)
+
+
+def test_cars_on_a_lane_drop_merge_without_emergency_stops(tmp_path):
+    """KIDL cars on the ending lane slow down for its end (a standing obstacle seen from far
+    enough to stop) and merge: no emergency stop, no collision, no teleport, all arrive."""
+    cfg = _lane_drop_scenario(tmp_path)
+    sumo = _start(cfg)
+    emergency, collisions, teleports, arrived = set(), 0, 0, set()
+    try:
+        plugin = kidl_sumo.attach(sumo, failsafe="none")
+        while sumo.simulation.getMinExpectedNumber() > 0 and sumo.simulation.getTime() < 200:
+            sumo.simulationStep()
+            emergency.update(sumo.simulation.getEmergencyStoppingVehiclesIDList())
+            collisions += sumo.simulation.getCollidingVehiclesNumber()
+            teleports += sumo.simulation.getStartingTeleportNumber()
+            arrived.update(sumo.simulation.getArrivedIDList())
+        stats = plugin.stats
+        plugin.detach()
+    finally:
+        sumo.close()
+    kidl_arrived = {v for v in arrived if v.startswith("drop")}
+    assert stats.vehicles_controlled == 10 and len(kidl_arrived) == 10
+    assert not emergency and collisions == 0 and teleports == 0
+    assert stats.obstacle_steps["lane_end"] > 0
+
+
+def _traj_scenario(tmp_path: Path) -> Path:
+    """A signalised crossing and a priority junction, random speedFactor: the seed matters."""
+    net = _net(tmp_path, '<node id="w" x="-300" y="0"/><node id="c" x="0" y="0" '
+                         'type="traffic_light"/><node id="e" x="300" y="0"/>'
+                         '<node id="s" x="0" y="-300"/><node id="n" x="0" y="300"/>',
+               ''.join(f'<edge id="{a}{b}" from="{a}" to="{b}" numLanes="1" speed="13.9"/>'
+                       for a, b in (("w", "c"), ("c", "e"), ("s", "c"), ("c", "n"))))
+    return _cfg(tmp_path, net, KIDL_TYPE.replace('speedDev="0"', 'speedDev="0.1"')
+                + '<vType id="sumo" length="5" minGap="2" speedDev="0.1"/>'
+                '<route id="we" edges="wc ce"/><route id="sn" edges="sc cn"/>'
+                '<flow id="k" type="kidl" route="we" begin="0" end="40" period="4"/>'
+                '<flow id="m" type="sumo" route="sn" begin="0" end="40" period="5"/>', 80)
+
+
+def _trajectories(conn, steps: int) -> dict[tuple[float, str], tuple[float, float]]:
+    out = {}
+    plugin = kidl_sumo.attach(conn)
+    for _ in range(steps):
+        conn.simulationStep()
+        t = round(conn.simulation.getTime(), 3)
+        for vid in conn.vehicle.getIDList():
+            out[(t, vid)] = (conn.vehicle.getSpeed(vid), conn.vehicle.getDistance(vid))
+    assert plugin.stats.vehicles_controlled > 5
+    plugin.detach()
+    return out
+
+
+def test_libsumo_and_traci_loops_give_identical_trajectories(tmp_path):
+    """attach() in a user-written libsumo loop and in a traci loop (headless sumo), same
+    seed: every speed and odometer of every vehicle at every step is the same."""
+    import sumolib
+    import traci
+    cfg = _traj_scenario(tmp_path)
+    sumo = _start(cfg, seed=7)
+    try:
+        a = _trajectories(sumo, 700)
+    finally:
+        sumo.close()
+    traci.start([sumolib.checkBinary("sumo"), "-c", str(cfg), "--seed", "7"] + SUMO_ARGS,
+                label="plugin-test")
+    conn = traci.getConnection("plugin-test")
+    try:
+        b = _trajectories(conn, 700)
+    finally:
+        conn.close()
+    assert len(a) > 2000 and a.keys() == b.keys()
+    diff = max(abs(a[k][0] - b[k][0]) + abs(a[k][1] - b[k][1]) for k in a)
+    assert diff < 1e-6
+
+
+def test_detach_returns_vehicles_to_sumo(tmp_path):
+    """A model holding speed 0 keeps the car standing; after detach SUMO's own model (speed
+    mode 31, no commanded speed) drives it off."""
+    model = write_constant_model(tmp_path / "stand.pt", -1.0)
+    cfg = _cfg(tmp_path, ROOT / "networks" / "straight_12km.net.xml",
+               KIDL_TYPE.replace(str(KIDL), str(model)) + '<route id="r" edges="road"/>'
+               '<vehicle id="car" type="kidl" route="r" depart="0" departPos="50" '
+               'departSpeed="0"/>', 60)
+    sumo = _start(cfg)
+    try:
+        plugin = kidl_sumo.attach(sumo)
+        for _ in range(50):
+            sumo.simulationStep()
+        assert sumo.vehicle.getSpeed("car") == 0.0
+        assert sumo.vehicle.getSpeedMode("car") == SPEED_MODE_BACKSTOP
+        plugin.detach()
+        assert sumo.vehicle.getSpeedMode("car") == SPEED_MODE_SUMO_DEFAULT
+        for _ in range(50):
+            sumo.simulationStep()
+        v = sumo.vehicle.getSpeed("car")
+        plugin.step()  # does nothing once detached
+        sumo.simulationStep()
+        assert v > 5.0 and sumo.vehicle.getSpeed("car") > v
+    finally:
+        sumo.close()
+
+
+def test_kidl_vtypes_selects_by_class_and_none(tmp_path):
+    """``kidl_vtypes``: a vClass makes types without the param KIDL; 'none' leaves all to
+    SUMO."""
+    cfg = _traj_scenario(tmp_path)
+    for sel, expect in ((["passenger"], {"k", "m"}), (["none"], set()), (None, {"k"})):
+        sumo = _start(cfg)
+        try:
+            plugin = kidl_sumo.attach(sumo, kidl_vtypes=sel)
+            for _ in range(100):
+                sumo.simulationStep()
+            flows = {v.split(".")[0] for v in plugin.vehicles}
+            plugin.detach()
+        finally:
+            sumo.close()
+        assert flows == expect, sel

@@ -52,6 +52,8 @@ GIVE_WAY_STATES = (YIELD_STATES - {"Z"}) | {"g"}
 STOP_LINE_REACH = 2.0
 """A front vehicle is watched when its distance to the stop line [m] is below
 ``STOP_LINE_REACH`` x (speed x step + 1 m): it may cross the line within the next step."""
+STATS_EVERY = 100
+"""Steps between two reads of SUMO's own totals (``info()['sumo_statistics']``)."""
 LANE_END_REACH = 1.0
 """An emergency stop this close to the lane's end [m] is a lane-end emergency stop."""
 
@@ -133,8 +135,8 @@ class Audit:
         self._bounds: dict[str, tuple[float, float, float]] = {}  # sf, maxSpeed, lower bound
         self._candidates: dict[str, tuple[str, str, str, bool]] = {}
         self._pairs: set[tuple[str, str]] = set()
-        self._teleport_stats = r0 = self.reader.teleport_stats()
-        self._stats0 = dict(r0)
+        self._teleport_stats = self.reader.teleport_stats()
+        self._stats0 = dict(self.reader.teleport_stats(all_stats=True))
         self._steps = 0
         self.junction_collisions_checked = self.reader.junction_collisions_checked()
 
@@ -201,6 +203,8 @@ class Audit:
             self._bounds.pop(vid, None)
             self._candidates.pop(vid, None)
         self._watch_stop_lines()
+        if self._steps % STATS_EVERY == 0:
+            self._sumo_statistics()
 
     def _count_teleports(self, starts: tuple[str, ...]) -> None:
         """Attribute the rise of SUMO's teleport counters this step to the vehicles."""
@@ -309,8 +313,18 @@ class Audit:
                 "traffic_lights": len(self._tls_ids),
                 "junction_collisions_checked": self.junction_collisions_checked,
                 "steps": self._steps,
-                "sumo_statistics": {k: v - self._stats0.get(k, 0) for k, v in
-                                    self.reader.teleport_stats(all_stats=True).items()}}
+                "sumo_statistics": self._sumo_statistics()}
+
+    def _sumo_statistics(self) -> dict[str, int]:
+        """SUMO's own totals since the audit started (the last read when SUMO has closed)."""
+        try:
+            now = self.reader.teleport_stats(all_stats=True)
+            if now:
+                self._stats_last = {k: v - self._stats0.get(k, 0) for k, v in
+                                    now.items()}
+        except Exception:  # the simulation is closed: keep the last figures
+            pass
+        return dict(getattr(self, "_stats_last", {}))
 
 
 def totals(d: dict[str, dict[str, Any]]) -> dict[str, Any]:

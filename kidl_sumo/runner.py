@@ -293,7 +293,8 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None,
             summary.add_source(traffic.as_dict)
             plugin = _attach(sim, cfg, model)
             summary.add_source(lambda: _plugin_summary(plugin))
-            watchers = [make(sim) for make in observers]
+            from .audit import safety_observer  # summary "safety" (issue 9)
+            watchers = [safety_observer(sim, plugin)] + [make(sim) for make in observers]
             for w in watchers:
                 summary.add_source(w.as_dict)
             _loop(sim, plugin, traffic, watchers, outputs, summary, state, progress, on_step,

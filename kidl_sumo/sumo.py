@@ -796,13 +796,14 @@ class AuditReader:
     def distance_to_end(self, vid: str, lane: str) -> float:
         return self.lane_length(lane) - self._veh_pos(vid)  # [m]
 
-    def next_link(self, vid: str) -> tuple[str, str, bool] | None:
-        """(via lane, state letter, open for this vehicle) of the vehicle's next link."""
+    def next_link(self, vid: str) -> tuple[str, str, bool, bool] | None:
+        """(via lane, state letter, open for this vehicle, a foe approaches) of the vehicle's
+        next link."""
         links = self._veh_links(vid)
         if not links:
             return None
         lk = links[0]
-        return lk[4], lk[5], bool(lk[2])  # (lane, prio, open, foe, via, state, ...)
+        return lk[4], lk[5], bool(lk[2]), bool(lk[3])  # (lane, prio, open, foe, via, state..)
 
     def lane_of(self, vid: str) -> str:
         return self._veh_lane(vid)

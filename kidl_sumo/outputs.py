@@ -269,6 +269,27 @@ class SpeedStats:
                 "speed_samples": self.n}
 
 
+_STRING_COLUMNS = ("vehicle_id", "vehicle_type", "vehicle_lane", "vehicle_leaderID",
+                   "vehicle_edge")
+
+
+def _csv_types(header: bytes) -> dict:
+    """Fixed column types for SUMO's FCD CSV (every part gets the same schema, whatever
+    values a chunk happens to hold): strings for ids, float64 for the rest."""
+    import pyarrow as pa
+    names = header.decode().strip().split(";")
+    return {n: (pa.string() if n in _STRING_COLUMNS else pa.float64()) for n in names}
+
+
+def _vehicle_rows(table):
+    """Drop SUMO's empty time-step rows (``0.00;;;;``: no vehicle in the network then)."""
+    import pyarrow.compute as pc
+    if "vehicle_id" not in table.column_names:
+        return table.slice(0, 0)
+    ids = table["vehicle_id"]
+    return table.filter(pc.greater(pc.utf8_length(pc.fill_null(ids, "")), 0))
+
+
 def _tidy_fcd(table):
     """SUMO CSV/Parquet FCD table -> runtime columns; SUMO's -1 'no leader' -> null."""
     import pyarrow as pa
@@ -390,12 +411,10 @@ class FcdParts:
                 pa.py_buffer(self._header + chunk),
                 parse_options=pacsv.ParseOptions(delimiter=";"),
                 convert_options=pacsv.ConvertOptions(
-                    column_types={"vehicle_id": pa.string(), "vehicle_type": pa.string(),
-                                  "vehicle_lane": pa.string(),
-                                  "vehicle_leaderID": pa.string()},
-                    strings_can_be_null=False))
-            table = self._add_x(_tidy_fcd(table))
+                    column_types=_csv_types(self._header), strings_can_be_null=False))
+            table = _vehicle_rows(table)
             if table.num_rows:
+                table = self._add_x(_tidy_fcd(table))
                 write_part(self.folder, self.parts, table)
                 self.parts += 1
                 self.rows += table.num_rows
@@ -636,6 +655,27 @@ class SumoLog:
     def as_dict(self) -> dict[str, Any]:
         return {"sumo_warnings": self.warnings, "sumo_errors": self.errors,
                 "sumo_warning_kinds": dict(self.kinds), "sumo_log": str(self.path)}
+
+
+class MutedStderr:
+    """``with muted:`` points file descriptor 2 at /dev/null (libsumo's C++ code prints every
+    warning there as well as into ``--log``); Python's own stderr output outside the block is
+    untouched. Re-entrant use is cheap: two dup2 calls. :meth:`close` releases the fds."""
+
+    def __init__(self) -> None:
+        self._null = os.open(os.devnull, os.O_WRONLY)
+        self._saved = os.dup(2)
+
+    def __enter__(self) -> None:
+        os.dup2(self._null, 2)
+
+    def __exit__(self, *exc) -> None:
+        os.dup2(self._saved, 2)
+
+    def close(self) -> None:
+        for fd in (self._null, self._saved):
+            with _quiet():
+                os.close(fd)
 
 
 def has_option(args: Iterable[str], *names: str) -> bool:

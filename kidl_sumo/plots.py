@@ -17,51 +17,58 @@ def agg_pyplot():
     return plt
 
 
-def _fcd_source(fcd: Path):
-    """A pyarrow dataset over a run's FCD: a folder of parts or one Parquet file. Columns
-    named the runtime's way (``time``, ``x``, ``speed``, ``lane``) or SUMO's."""
-    import pyarrow.dataset as ds
+def _fcd_files(fcd: Path) -> list[Path]:
+    """The Parquet files of a run's FCD: the closed parts of a folder, or one file."""
     fcd = Path(fcd)
-    if fcd.is_dir():
-        files = sorted(str(p) for p in fcd.glob("part-*.parquet"))
-        return ds.dataset(files, format="parquet")
-    return ds.dataset(str(fcd), format="parquet")
+    return sorted(fcd.glob("part-*.parquet")) if fcd.is_dir() else [fcd]
 
 
 _SUMO_NAMES = {"time": "timestep_time", "x": "vehicle_odometer", "speed": "vehicle_speed",
                "lane": "vehicle_lane"}
 
 
+def _iter_batches(files: list[Path], columns: list[str], batch_rows: int):
+    """Record batches of only ``columns``, one file and row group at a time (no readahead)."""
+    import pyarrow.parquet as pq
+    for path in files:
+        f = pq.ParquetFile(path)
+        names = set(f.schema_arrow.names)
+        cols = [c if c in names else _SUMO_NAMES.get(c, c) for c in columns]
+        yield from f.iter_batches(batch_size=batch_rows, columns=cols, use_threads=False)
+
+
 def read_time_space(fcd: Path, *, lane: str | None = None, max_points: int = MAX_POINTS,
-                    batch_rows: int = 262_144) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                    batch_rows: int = 65_536) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(time [s], x [m], speed [m/s]) of at most ``max_points`` FCD rows, read batch by batch
     (only these columns; every k-th row kept), so memory stays flat however long the run."""
-    import pyarrow.dataset as ds
-    data = _fcd_source(fcd)
-    names = set(data.schema.names)
-    col = {k: (k if k in names else _SUMO_NAMES[k]) for k in _SUMO_NAMES}
-    filt = (ds.field(col["lane"]) == lane) if lane is not None else None
-    total = data.count_rows(filter=filt)
+    import pyarrow.compute as pc
+    import pyarrow.parquet as pq
+    files = _fcd_files(fcd)
+    columns = ["time", "x", "speed"] + (["lane"] if lane is not None else [])
+    if lane is None:
+        total = sum(pq.ParquetFile(p).metadata.num_rows for p in files)
+    else:
+        total = sum(int(pc.sum(pc.equal(b.column(0), lane)).as_py() or 0)
+                    for b in _iter_batches(files, ["lane"], batch_rows))
     stride = max(1, -(-total // max_points)) if total else 1
-    out_t, out_x, out_v = [], [], []
+    out: list[list[np.ndarray]] = [[], [], []]
     seen = 0
-    for batch in data.to_batches(columns=[col["time"], col["x"], col["speed"]], filter=filt,
-                                 batch_size=batch_rows):
+    for batch in _iter_batches(files, columns, batch_rows):
+        if lane is not None:
+            batch = batch.filter(pc.equal(batch.column(3), lane))
         n = batch.num_rows
         if n == 0:
             continue
-        first = (-seen) % stride
-        idx = np.arange(first, n, stride)
+        idx = np.arange((-seen) % stride, n, stride)
         seen += n
-        if idx.size == 0:
-            continue
-        take = batch.take(idx)
-        out_t.append(take.column(0).to_numpy(zero_copy_only=False).astype(float))
-        out_x.append(take.column(1).to_numpy(zero_copy_only=False).astype(float))
-        out_v.append(take.column(2).to_numpy(zero_copy_only=False).astype(float))
-    if not out_t:
+        if idx.size:
+            for j in range(3):
+                out[j].append(batch.column(j).take(idx).to_numpy(zero_copy_only=False)
+                              .astype(float))
+    if not out[0]:
         return np.empty(0), np.empty(0), np.empty(0)
-    return np.concatenate(out_t), np.concatenate(out_x), np.concatenate(out_v)
+    t, x, v = (np.concatenate(o) for o in out)
+    return t, x, v
 
 
 def time_space_diagram(fcd_parquet: Path, png: Path, *, wrap_length: float | None = None,

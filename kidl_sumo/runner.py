@@ -31,8 +31,8 @@ from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
 from .errors import UserInputError
-from .outputs import (FCD_FORMATS, FcdParquet, FcdParts, PartWriter, RunOutputs, SummaryFile,
-                      SumoLog, has_option, prepare_run_folder, route_sumo_outputs,
+from .outputs import (FCD_FORMATS, FcdParquet, FcdParts, MutedStderr, PartWriter, RunOutputs,
+                      SummaryFile, SumoLog, has_option, prepare_run_folder, route_sumo_outputs,
                       sumocfg_outputs)
 from .scenario import check_sumocfg
 
@@ -279,13 +279,18 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None,
     summary.add_source(lambda: {**state, "wall_seconds": round(time.perf_counter() - started, 3)})
     sim = plugin = None
     error: BaseException | None = None
-    with sigterm_as_interrupt():
+    # libsumo prints SUMO's messages on fd 2 as well as into sumo.log: mute fd 2 around
+    # SUMO's calls (start, steps); errors still reach the one-line message
+    muted = (MutedStderr() if outputs.sumo_log is not None and cfg.backend == "libsumo"
+             and not cfg.gui else contextlib.nullcontext())
+    with sigterm_as_interrupt(), _closing(muted):
         try:
             summary.write(status="running")
             from .sumo import SumoSession
-            sim = SumoSession(cfg.sumocfg, step_length=cfg.step_length, seed=cfg.seed,
-                              end=cfg.end, extra_args=sumo_args, backend=cfg.backend,
-                              gui=cfg.gui)
+            with muted:
+                sim = SumoSession(cfg.sumocfg, step_length=cfg.step_length, seed=cfg.seed,
+                                  end=cfg.end, extra_args=sumo_args, backend=cfg.backend,
+                                  gui=cfg.gui)
             summary.data["sumo_args"] = sim.args
             traffic = _Traffic(sim, cfg, want_routes=out is not None and cfg.plots
                                and outputs.fcd is not None,
@@ -298,7 +303,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None,
             for w in watchers:
                 summary.add_source(w.as_dict)
             _loop(sim, plugin, traffic, watchers, outputs, summary, state, progress, on_step,
-                  end)
+                  end, muted)
             summary.data["status"] = "completed"
         except KeyboardInterrupt as exc:  # Ctrl-C and SIGTERM (Terminated)
             summary.data["status"] = "interrupted"
@@ -309,7 +314,11 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None,
             summary.data["error"] = str(exc) or type(exc).__name__
             error = exc
         finally:
-            _finish(sim, plugin, outputs, summary, state, progress)
+            closing_error = _finish(sim, plugin, outputs, summary, state, progress)
+    if error is None and closing_error is not None:
+        error = (closing_error if isinstance(closing_error, (OSError, UserInputError))
+                 else UserInputError(cfg.out, f"closing the run's outputs failed: "
+                                              f"{closing_error}"))
     if error is not None:
         with contextlib.suppress(Exception):
             error.summary = summary.data  # type: ignore[attr-defined]  (printed by the CLI)
@@ -325,6 +334,15 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None,
     return summary.data
 
 
+@contextlib.contextmanager
+def _closing(muted) -> Iterator[None]:
+    try:
+        yield
+    finally:
+        if isinstance(muted, MutedStderr):
+            muted.close()
+
+
 def _plugin_summary(plugin) -> dict[str, Any]:
     models = plugin.models
     return {**plugin.stats.as_dict(), "models": models,
@@ -334,11 +352,11 @@ def _plugin_summary(plugin) -> dict[str, Any]:
 
 def _loop(sim, plugin, traffic: _Traffic, watchers: list, outputs: RunOutputs,
           summary: SummaryFile, state: dict, progress: "_Progress",
-          on_step: Callable[[float], None] | None, end: float | None) -> None:
+          on_step: Callable[[float], None] | None, end: float | None, muted) -> None:
     """Step until the end time or until no vehicle is left."""
-    steps = 0
     record = outputs.steps is not None
     mark = getattr(outputs.fcd, "mark_ready", None)
+    steps = 0
     while True:
         t = sim.time
         if end is not None and t >= end - 1e-9:
@@ -347,7 +365,8 @@ def _loop(sim, plugin, traffic: _Traffic, watchers: list, outputs: RunOutputs,
             break
         plugin.step()
         traffic.before_step()
-        sim.step()
+        with muted:  # SUMO's warnings go to sumo.log only
+            sim.step()
         steps += 1
         traffic.after_step()
         for w in watchers:
@@ -371,9 +390,11 @@ def _loop(sim, plugin, traffic: _Traffic, watchers: list, outputs: RunOutputs,
 
 
 def _finish(sim, plugin, outputs: RunOutputs, summary: SummaryFile, state: dict,
-            progress: "_Progress") -> None:
+            progress: "_Progress") -> BaseException | None:
     """Detach, close SUMO, close every writer, write the final summary: each step runs even
-    when an earlier one fails (the first failure is recorded)."""
+    when an earlier one fails; the first failure is recorded and returned."""
+    failures: list[BaseException] = []
+
     def attempt(what: str, fn: Callable[[], Any]) -> None:
         try:
             fn()
@@ -382,6 +403,7 @@ def _finish(sim, plugin, outputs: RunOutputs, summary: SummaryFile, state: dict,
             if summary.data.get("status") == "completed":
                 summary.data["status"] = "failed"
             summary.data.setdefault("error", f"{what}: {exc}")
+            failures.append(exc)
 
     progress.close()
     if sim is not None and getattr(sim, "_open", True):
@@ -407,6 +429,8 @@ def _finish(sim, plugin, outputs: RunOutputs, summary: SummaryFile, state: dict,
         if summary.data.get("status") == "completed":
             summary.data["status"] = "failed"
         log.error("could not write summary.json: %s", exc)
+        failures.append(exc)
+    return failures[0] if failures else None
 
 
 def _plot(cfg: RunConfig, out: Path, outputs: RunOutputs, routes: dict) -> Path:

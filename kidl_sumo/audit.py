@@ -28,16 +28,18 @@ SUMO's warning log is read from the session's log file). Figures, separately for
 * ``backstop_interventions``: for KIDL vehicles the value of ``backstop()`` (the driving
   plugin's count of SUMO overriding a command), None for SUMO's vehicles.
 
-Cost: one read per watched lane (the front vehicle, plus its distance and next link only when
-it is within two steps of the stop line), one per traffic light, one speed read per vehicle
-(its lane only when the speed is above the lowest bound it could have), one read of SUMO's
-collision, emergency-stop, teleport and arrival lists (SUMO's teleport statistics in the
-steps a teleport starts; the position of emergency-stopping vehicles). ``benchmarks/bench_audit.py`` measures it against the step.
+Cost: per vehicle one speed read; its lane and position only when the distance it may have
+driven since the last read could have taken it past its lane's end, and its next link only
+within two steps of a watched stop line; one state read per traffic light; SUMO's collision,
+emergency-stop, teleport and arrival lists (its teleport statistics in the steps a teleport
+starts). ``benchmarks/bench_audit.py`` measures it against the step.
 """
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
-from typing import Any, Callable, Iterable
+from typing import Any, Callable, Sequence
+
+import numpy as np
 
 from .sumo import YIELD_STATES, AuditLink, AuditReader
 
@@ -127,12 +129,17 @@ class Audit:
         self.dt = float(session.dt)
         links = self.reader.watched_links()
         self._link: dict[tuple[str, str], AuditLink] = {(lk.lane, lk.via): lk for lk in links}
-        self._watched_lanes = sorted({lk.lane for lk in links})
+        self._watched_set = frozenset(lk.lane for lk in links)
         self._tls_ids = sorted({lk.tls for lk in links if lk.tls})
-        self._min_limit = self.reader.min_lane_speed()  # [m/s]
         self.counts = {True: Counts(), False: Counts()}
         self._group: dict[str, bool] = {}
-        self._bounds: dict[str, tuple[float, float, float]] = {}  # sf, maxSpeed, lower bound
+        self._slot: dict[str, int] = {}  # vehicle -> index into the arrays below
+        self._arr: dict[str, np.ndarray] = {
+            "kidl": np.zeros(0, dtype=bool), "sf": np.zeros(0), "vmax": np.zeros(0),
+            "allowed": np.zeros(0), "v_prev": np.zeros(0), "remaining": np.zeros(0),
+            "junction": np.zeros(0, dtype=bool)}
+        self._lane: list[str] = []
+        self._free: list[int] = []
         self._candidates: dict[str, tuple[str, str, str, bool]] = {}
         self._pairs: set[tuple[str, str]] = set()
         self._teleport_stats = self.reader.teleport_stats()
@@ -161,13 +168,36 @@ class Audit:
             g = self._group[vid] = bool(self._is_kidl(vid))
         return g
 
-    def _new_vehicle(self, vid: str) -> tuple[float, float, float]:
-        sf = self.reader.speed_factor(vid)
-        vmax = self.reader.max_speed(vid)
-        lower = self.tol * min(self._min_limit * sf, vmax)  # no lane allows less [m/s]
-        b = self._bounds[vid] = (sf, vmax, lower)
-        self._kidl(vid)
-        return b
+    def _new_vehicle(self, vid: str) -> int:
+        """A slot in the per-vehicle arrays for a vehicle first seen (or back from a
+        teleport): group, speedFactor, maxSpeed [m/s]; lane unknown (read at once)."""
+        k = self._free.pop() if self._free else self._grow()
+        a = self._arr
+        a["kidl"][k] = self._kidl(vid)
+        a["sf"][k] = self.reader.speed_factor(vid)
+        a["vmax"][k] = a["allowed"][k] = self.reader.max_speed(vid)
+        a["v_prev"][k] = a["remaining"][k] = 0.0
+        a["junction"][k] = False
+        self._lane[k] = ""
+        self._slot[vid] = k
+        return k
+
+    def _grow(self) -> int:
+        """Double the per-vehicle arrays; return the first new slot (the rest are free)."""
+        old = len(self._lane)
+        size = max(64, 2 * old)
+        for key, arr in self._arr.items():
+            new = np.zeros(size, dtype=arr.dtype)
+            new[:old] = arr
+            self._arr[key] = new
+        self._lane += [""] * (size - old)
+        self._free += list(range(size - 1, old, -1))
+        return old
+
+    def _drop(self, vid: str) -> None:
+        k = self._slot.pop(vid, None)
+        if k is not None:
+            self._free.append(k)
 
     # -- per step ----------------------------------------------------------------------------------
     def after_step(self) -> None:
@@ -178,7 +208,7 @@ class Audit:
         ids = r.vehicle_ids()
         present = set(ids)
         self._check_entries(states, present)
-        self._check_speeds(ids)
+        self._check_vehicles(ids)
         for collider, victim, lane in r.collisions():
             pair = (collider, victim)
             if pair in self._pairs:  # with collision.action warn a crash persists
@@ -198,11 +228,12 @@ class Audit:
         starts = r.teleport_starts()
         if starts:
             self._count_teleports(starts)
+            for vid in starts:  # read its lane afresh when it is back
+                self._drop(vid)
         for vid in r.arrived():
             self.counts[self._kidl(vid)].arrivals += 1
-            self._bounds.pop(vid, None)
+            self._drop(vid)
             self._candidates.pop(vid, None)
-        self._watch_stop_lines()
         if self._steps % STATS_EVERY == 0:
             self._sumo_statistics()
 
@@ -255,48 +286,65 @@ class Audit:
                 c.zipper_closed_entries += 1
         self._candidates = {}
 
-    def _watch_stop_lines(self) -> None:
-        """Remember, per watched lane, the front vehicle if it may cross the line next step."""
-        r = self.reader
-        reach = STOP_LINE_REACH
-        dt = self.dt
-        for lane in self._watched_lanes:
-            vid = r.front_vehicle(lane)
-            if not vid:
-                continue
-            d = r.distance_to_end(vid, lane)
-            if d > reach * (r.speed(vid) * dt + 1.0):
-                continue
-            nl = r.next_link(vid)
-            if nl is None or (lane, nl[0]) not in self._link:
-                continue
-            self._candidates[vid] = (lane, nl[0], nl[1], nl[2])
+    def _check_vehicles(self, ids: Sequence[str]) -> None:
+        """One pass over the vehicles: speed against the allowed speed, and the vehicles that
+        may cross a watched stop line in the next step (their next link is read).
 
-    def _check_speeds(self, ids: Iterable[str]) -> None:
+        Per vehicle one speed read (mapped in C), the rest over arrays. A vehicle's lane is
+        read again only when the distance it may have driven since the last read (max of
+        this and last step's speed x step: an over-estimate) could have taken it past its
+        lane's end, or when it is near a watched stop line."""
+        n = len(ids)
+        if n == 0:
+            return
         r = self.reader
-        speed = r.speed
-        bounds = self._bounds
-        kidl_steps = total = 0
-        tol = self.tol
-        for vid in ids:
-            b = bounds.get(vid) or self._new_vehicle(vid)
-            total += 1
-            g = self._group[vid]
-            kidl_steps += g
-            v = speed(vid)
-            if v <= b[2]:
-                continue
-            lane = r.lane_of(vid)
-            allowed = min(r.lane_speed(lane) * b[0], b[1])
+        slot_of = self._slot
+        slots = [slot_of.get(v, -1) for v in ids]
+        if -1 in slots:
+            slots = [self._new_vehicle(v) if k < 0 else k for v, k in zip(ids, slots)]
+        idx = np.fromiter(slots, dtype=np.intp, count=n)
+        v = np.fromiter(map(r._veh_speed, ids), dtype=float, count=n)  # [m/s]
+        a = self._arr
+        dt = self.dt
+        rem = a["remaining"][idx] - np.maximum(v, a["v_prev"][idx]) * dt
+        a["v_prev"][idx] = v
+        near = STOP_LINE_REACH * (v * dt + 1.0)
+        stale = np.flatnonzero(rem <= near)
+        if stale.size:
+            get_lane, get_pos = r._veh_lane, r._veh_pos
+            watched = self._watched_set
+            for i in stale.tolist():
+                vid = ids[i]
+                k = slots[i]
+                lane = get_lane(vid)
+                rem[i] = r.lane_length(lane) - get_pos(vid) if lane else 0.0
+                if lane != self._lane[k]:
+                    self._lane[k] = lane
+                    a["allowed"][k] = (min(r.lane_speed(lane) * a["sf"][k], a["vmax"][k])
+                                       if lane else a["vmax"][k])
+                    a["junction"][k] = lane.startswith(":")
+                if lane in watched and rem[i] <= near[i]:
+                    nl = r.next_link(vid)
+                    if nl is not None and (lane, nl[0]) in self._link:
+                        self._candidates[vid] = (lane, nl[0], nl[1], nl[2])
+        a["remaining"][idx] = rem
+        allowed = a["allowed"][idx]
+        kidl = a["kidl"][idx]
+        ratio = np.divide(v, allowed, out=np.zeros(n), where=allowed > 0)
+        fast = ratio > self.tol + 1e-9
+        junction = a["junction"][idx]
+        for g, mask in ((True, kidl), (False, ~kidl)):
             c = self.counts[g]
-            if allowed > 0:
-                c.max_speed_ratio = max(c.max_speed_ratio, v / allowed)
-            if v > tol * allowed + 1e-9:
-                c.speeding_vehicle_steps += 1
-                if lane.startswith(":"):
-                    c.speeding_vehicle_steps_junction += 1
-        self.counts[True].vehicle_steps += kidl_steps
-        self.counts[False].vehicle_steps += total - kidl_steps
+            m = int(np.count_nonzero(mask))
+            c.vehicle_steps += m
+            if not m:
+                continue
+            f = fast & mask
+            nf = int(np.count_nonzero(f))
+            if nf:
+                c.speeding_vehicle_steps += nf
+                c.speeding_vehicle_steps_junction += int(np.count_nonzero(f & junction))
+            c.max_speed_ratio = max(c.max_speed_ratio, float(ratio[mask].max()))
 
     # -- results -------------------------------------------------------------------------------
     def as_dict(self) -> dict[str, dict[str, Any]]:

@@ -61,6 +61,11 @@ class Variant:
     kidl_vtypes: str | None  # None: the vTypes carrying kidl.model
     summary: dict[str, Any] = field(default_factory=dict)
 
+    @property
+    def folder(self) -> str:
+        """The run's sub-folder: the label with only letters, digits, '-', '_' and '.'."""
+        return "".join(c if c.isalnum() or c in "-_." else "_" for c in self.label).strip("_")
+
 
 def figures(summary: dict[str, Any]) -> dict[str, Any]:
     """The compared figures of one run's summary (safety: KIDL and SUMO vehicles added)."""
@@ -93,7 +98,7 @@ def run_variant(v: Variant, out: Path, *, model: Path | None, end: float | None,
                 failsafe: str | None, sumo_args: list[str], timeout: float | None = None
                 ) -> dict[str, Any]:
     """Run one variant in a child process; return its summary."""
-    run_dir = out / v.label
+    run_dir = out / v.folder
     cmd = [sys.executable, "-m", "kidl_sumo.cli", "run", str(v.sumocfg), "--out", str(run_dir),
            "--no-fcd", "--no-progress", "--seed", str(seed)]
     if v.kidl_vtypes is not None:
@@ -193,7 +198,7 @@ def compare(sumocfg: Path, *, out: Path, model: Path | None = None,
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     variants = [Variant("SUMO", sumocfg, "none"),
-                Variant("KIDL" if kidl_vtypes is None else f"KIDL ({kidl_vtypes})", sumocfg,
+                Variant("KIDL" if kidl_vtypes is None else f"KIDL-{kidl_vtypes}", sumocfg,
                         kidl_vtypes)]
     variants += [Variant(Path(p).stem, Path(p), None) for p in also or []]
     figs: list[dict[str, Any]] = []
@@ -212,7 +217,7 @@ def compare(sumocfg: Path, *, out: Path, model: Path | None = None,
     result = {"scenario": str(sumocfg), "seed": seed, "end": end, "failsafe": failsafe,
               "model": str(model) if model else None,
               "runs": [{"label": v.label, "sumocfg": str(v.sumocfg),
-                        "kidl_vtypes": v.kidl_vtypes, "run_dir": str(out / v.label),
+                        "kidl_vtypes": v.kidl_vtypes, "run_dir": str(out / v.folder),
                         "figures": f} for v, f in zip(variants, figs)],
               "table_markdown": table}
     if png:

@@ -256,3 +256,36 @@ def test_sumo_alone_is_sane(runs, name: str) -> None:
     assert _total(a, "arrivals") >= 20
     assert _total(a, "collisions") == 0 and _total(a, "teleports") == 0
     assert _total(a, "red_light_passes") == 0
+
+
+# ------------------------------------------------------------------ kidl-sumo compare --------
+
+def _cli(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "kidl_sumo.cli", *args], capture_output=True,
+                          text=True, timeout=600, cwd=cwd,
+                          env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"})
+
+
+def test_compare_runs_sumo_and_kidl_side_by_side(tmp_path: Path) -> None:
+    proc = _cli("compare", str(SMALL["motorway"]), "--kidl-vtypes", "passenger", "--also",
+                str(MIX["motorway"]), "--end", "20", "--out", str(tmp_path))
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    table = proc.stdout.strip().splitlines()
+    assert table[0] == "| figure | SUMO | KIDL-passenger | motorway_small_mix |"
+    assert any(row.startswith("| red-light passes |") for row in table)
+    assert "[3/3]" in proc.stderr  # progress on stderr
+    res = json.loads((tmp_path / "compare.json").read_text())
+    share = [r["figures"]["kidl_share"] for r in res["runs"]]
+    assert share[0] == 0.0 and share[1] == 1.0 and 0.0 < share[2] < 1.0
+    inserted = [r["figures"]["vehicles_total"] for r in res["runs"]]
+    assert inserted[0] == inserted[1] > 0
+    assert (tmp_path / "compare.png").stat().st_size > 10_000
+    for r in res["runs"]:
+        assert (Path(r["run_dir"]) / "summary.json").is_file()
+
+
+def test_compare_refuses_a_missing_scenario(tmp_path: Path) -> None:
+    proc = _cli("compare", str(tmp_path / "nope.sumocfg"), "--out", str(tmp_path / "o"))
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("kidl-sumo") and "nope.sumocfg" in lines[0]

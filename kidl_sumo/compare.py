@@ -171,7 +171,7 @@ def bar_chart(variants: list[Variant], figs: list[dict[str, Any]], path: Path,
             ax.annotate(_fmt(int(x) if float(x).is_integer() else x),
                         (b.get_x() + b.get_width() / 2, b.get_height()), ha="center",
                         va="bottom", fontsize=7)
-        ax.margins(y=0.2)
+        ax.set_ylim(0, max(1.0, max(vals)) * 1.2)
     for ax in list(axes.flat)[len(keys):]:
         ax.axis("off")
     fig.suptitle(title, fontsize=10)

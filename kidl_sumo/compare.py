@@ -83,7 +83,8 @@ def figures(summary: dict[str, Any]) -> dict[str, Any]:
                 "teleports": tele.get("total", 0), "teleports_jam": tele.get("jam", 0),
                 "teleports_yield": tele.get("yield", 0),
                 "teleports_wrong_lane": tele.get("wrong_lane", 0),
-                "backstop_interventions": kidl.get("backstop_interventions"),
+                "backstop_interventions": (kidl.get("backstop_interventions")
+                                           if kidl.get("vehicle_steps") else None),
                 "kidl_vehicle_steps": kidl.get("vehicle_steps", 0),
                 "vehicle_steps": tot.get("vehicle_steps", 0),
                 "mean_travel_speed": summary.get("mean_speed"),

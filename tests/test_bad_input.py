@@ -1,6 +1,7 @@
 """Every bad input gets one clear line naming the file and the rule, exit code 2, no traceback."""
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -127,3 +128,83 @@ def test_sumo_load_error_from_additional_file_is_quoted(ring_cfg):
         "</input>", '<additional-files value="bad.add.xml"/></input>'))
     proc = _cli("run", str(ring_cfg), "--out", str(ring_cfg.parent / "o"))
     _assert_one_line_error(proc, "SUMO failed to load", "End before or at begin")
+
+
+# -- the run folder: refused in one line before SUMO starts ---------------------------------
+@pytest.fixture
+def broken_for_sumo(ring_cfg):
+    """A scenario SUMO itself would refuse: an --out error proves it came first."""
+    rou = ring_cfg.with_name("ring.rou.xml")
+    rou.write_text(rou.read_text().replace('edges="ring_230_0', 'edges="no_such_edge', 1))
+    return ring_cfg
+
+
+def _assert_out_refused(proc: subprocess.CompletedProcess, *needles: str) -> None:
+    _assert_one_line_error(proc, "--out", *needles)
+    assert "SUMO" not in proc.stderr  # SUMO never started
+    assert proc.stdout == ""
+
+
+def test_out_is_an_existing_file(broken_for_sumo, tmp_path):
+    f = tmp_path / "taken"
+    f.write_text("keep me")
+    _assert_out_refused(_cli("run", str(broken_for_sumo), "--out", str(f)),
+                        "exists and is not a folder")
+    assert f.read_text() == "keep me"
+
+
+def test_out_under_a_file(broken_for_sumo, tmp_path):
+    f = tmp_path / "taken"
+    f.write_text("x")
+    _assert_out_refused(_cli("run", str(broken_for_sumo), "--out", str(f / "a" / "run")),
+                        "is a file, not a folder")
+
+
+def _mount_tmpfs(path: Path, options: str) -> None:
+    path.mkdir(parents=True, exist_ok=True)
+    proc = subprocess.run(["mount", "-t", "tmpfs", "-o", options, "tmpfs", str(path)],
+                          capture_output=True, text=True)
+    if proc.returncode != 0:
+        pytest.skip(f"needs root to mount a tmpfs ({proc.stderr.strip()}); "
+                    "test_outputs.py covers this refusal without a mount")
+
+
+@pytest.fixture
+def mounts():
+    made: list[Path] = []
+    yield made
+    for m in reversed(made):
+        subprocess.run(["umount", "-l", str(m)], capture_output=True)
+
+
+def test_out_read_only(broken_for_sumo, tmp_path, mounts):
+    ro = tmp_path / "ro"
+    _mount_tmpfs(ro, "ro,size=1m")
+    mounts.append(ro)
+    _assert_out_refused(_cli("run", str(broken_for_sumo), "--out", str(ro / "run")),
+                        "read-only")
+    _assert_out_refused(_cli("run", str(broken_for_sumo), "--out", str(ro)), "read-only")
+
+
+def test_out_on_a_full_disk(broken_for_sumo, tmp_path, mounts):
+    full = tmp_path / "full"
+    _mount_tmpfs(full, "size=256k")
+    mounts.append(full)
+    (full / "run").mkdir()
+    fd = os.open(full / "filler", os.O_WRONLY | os.O_CREAT)
+    try:
+        while os.write(fd, b"\0" * 4096):
+            pass
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+    _assert_out_refused(_cli("run", str(broken_for_sumo), "--out", str(full / "run")),
+                        "no space left")
+
+
+def test_bad_vtype_selector_and_end(ring_cfg, tmp_path):
+    _assert_one_line_error(_cli("run", str(ring_cfg), "--out", str(tmp_path / "o"),
+                                "--end", "nan"), "--end")
+    _assert_one_line_error(_cli("run", str(ring_cfg), "--out", str(tmp_path / "o"),
+                                "--kidl-vtypes", "none,kidl"), "kidl_vtypes")

@@ -1,21 +1,25 @@
 #!/usr/bin/env python3
-"""Runtime cost of KIDL control against SUMO's built-in IDM, same scenario, same process.
+"""Runtime cost of the KIDL plugin against SUMO's IDM and against the floor of its design.
 
-For N controlled vehicles (default 100 and 1,000) on the straight 12 km road, standing in a
-queue then driving off, it runs the scenario twice with no FCD output:
+Same process, same scenario (a 3-lane straight road, N vehicles standing in queues that drive
+off; no FCD, no outputs), each variant a fresh libsumo simulation of the same seed:
 
-* baseline: every vehicle is SUMO's built-in IDM;
-* KIDL: every vehicle is driven by a model file through libsumo (read, predict, setSpeed);
+* ``sumo``: every vehicle is SUMO's own IDM (plain ``simulationStep`` loop);
+* ``floor``: the bare minimum of this design: per vehicle getLeader, getSpeed and setSpeed
+  (raw libsumo bindings, speed mode 24) with a numpy IDM in between;
+* ``kidl``: ``kidl_sumo.attach(libsumo, listener=False)`` + ``plugin.step()`` before each
+  ``simulationStep`` (all vehicles KIDL, the model file given).
 
-and prints ms/step of both and the ratio (target at 1,000 vehicles: <= 1.5x). It then times
-model inference for a batch of 1,000: the TorchScript module vs a plain numpy forward of the
-same weights.
+It prints ms/step (steps after a warm-up, best of ``--repeat`` interleaved rounds) and the
+ratios kidl/sumo and kidl/floor (target <= 1.3x the floor), then the model's inference time
+per batch of 1,000 rows: TorchScript on one thread vs a plain numpy forward of the weights.
 
-    python benchmarks/bench_runtime.py [--model models/kidl.pt] [--vehicles 100 1000]
+    python benchmarks/bench_runtime.py [--model models/kidl.pt] [--vehicles 1000]
 """
 from __future__ import annotations
 
 import argparse
+import subprocess
 import tempfile
 import time
 from pathlib import Path
@@ -23,41 +27,102 @@ from pathlib import Path
 import numpy as np
 
 from kidl_sumo.model import CarFollowingModel, load_model
-from kidl_sumo.runner import RunConfig, run_scenario
 from kidl_sumo.scenario import default_model_path
+from kidl_sumo.sumo import SPEED_MODE_BACKSTOP, _import_libsumo
 
-ROOT = Path(__file__).resolve().parents[1]
-NET = ROOT / "networks" / "straight_12km.net.xml"
-SPACING = 11.0  # front-to-front distance in the initial queue [m]
+LANES = 3
+SPACING = 11.0  # front-to-front distance in the initial queues [m]
+ROAD = 12000.0  # [m]
+IDM = dict(a=2.6, b=4.5, T=1.2, s0=2.0, v0=30.0, delta=4.0)  # the vType's, for the floor
+SUMO_ARGS = ["--step-length", "0.1", "--step-method.ballistic", "true", "--no-step-log",
+             "true", "--duration-log.disable", "true", "--no-warnings", "true",
+             "--collision.action", "warn", "--collision.mingap-factor", "0",
+             "--collision.check-junctions", "true", "--seed", "42"]
 
 
-def write_queue(folder: Path, n: int, model: Path | None, steps: int) -> Path:
-    kidl = f'<param key="kidl.model" value="{model}"/>' if model else ""
+def write_scenario(folder: Path, n: int, steps: int, model: Path) -> Path:
+    """A 3-lane road with ``n`` vehicles in ``LANES`` standing queues (vType IDM, KIDL
+    param naming ``model``)."""
+    (folder / "r.nod.xml").write_text('<nodes><node id="a" x="0" y="0"/>'
+                                      f'<node id="b" x="{ROAD:g}" y="0"/></nodes>')
+    (folder / "r.edg.xml").write_text('<edges><edge id="road" from="a" to="b" '
+                                      f'numLanes="{LANES}" speed="40"/></edges>')
+    subprocess.run(["netconvert", "-n", "r.nod.xml", "-e", "r.edg.xml", "-o", "road.net.xml",
+                    "--no-warnings", "true"], cwd=folder, check=True, capture_output=True)
+    p = IDM
     lines = ['<routes>',
-             f'<vType id="car" length="5" minGap="2" accel="2.6" decel="4.5" tau="1.2" '
-             f'maxSpeed="30" speedDev="0" carFollowModel="IDM">{kidl}</vType>',
+             f'<vType id="car" length="5" minGap="{p["s0"]}" accel="{p["a"]}" '
+             f'decel="{p["b"]}" tau="{p["T"]}" maxSpeed="{p["v0"]}" speedDev="0" '
+             f'carFollowModel="IDM" laneChangeModel="LC2013">'
+             f'<param key="kidl.model" value="{model}"/></vType>',
              '<route id="road" edges="road"/>']
-    x0 = n * SPACING + 10
+    per_lane = -(-n // LANES)
+    x0 = per_lane * SPACING + 10
     for i in range(n):
-        lines.append(f'<vehicle id="q{i:04d}" type="car" route="road" depart="0" '
-                     f'departPos="{x0 - i * SPACING:.2f}" departSpeed="0" '
-                     f'insertionChecks="none"/>')
+        lane, k = i % LANES, i // LANES
+        lines.append(f'<vehicle id="q{i:05d}" type="car" route="road" depart="0" '
+                     f'departLane="{lane}" departPos="{x0 - k * SPACING:.2f}" '
+                     f'departSpeed="0" insertionChecks="none"/>')
     lines.append("</routes>")
-    name = "kidl" if model else "idm"
-    (folder / f"{name}.rou.xml").write_text("\n".join(lines))
-    cfg = folder / f"{name}.sumocfg"
-    cfg.write_text(f'<configuration><input><net-file value="{NET}"/><route-files '
-                   f'value="{name}.rou.xml"/></input><time><end value="{steps / 10:g}"/></time>'
-                   '</configuration>')
+    (folder / "q.rou.xml").write_text("\n".join(lines))
+    cfg = folder / "q.sumocfg"
+    cfg.write_text('<configuration><input><net-file value="road.net.xml"/><route-files '
+                   f'value="q.rou.xml"/></input><time><end value="{steps / 10 + 1:g}"/>'
+                   '</time></configuration>')
     return cfg
 
 
-def ms_per_step(cfg: Path, warm_steps: int) -> tuple[float, dict]:
-    marks: list[float] = []
-    summary = run_scenario(RunConfig(sumocfg=cfg, out=None, write_fcd=False, plots=False),
-                           on_step=lambda t: marks.append(time.perf_counter()))
-    timed = marks[warm_steps:]
-    return 1000.0 * (timed[-1] - timed[0]) / (len(timed) - 1), summary
+def _numpy_idm(v: np.ndarray, gap: np.ndarray, vl: np.ndarray) -> np.ndarray:
+    p = IDM
+    has = ~np.isnan(gap)
+    s = np.where(has, gap, 1e6)
+    dv = np.where(has, v - np.nan_to_num(vl), 0.0)
+    ss = p["s0"] + np.maximum(0.0, v * p["T"] + v * dv / (2 * np.sqrt(p["a"] * p["b"])))
+    return p["a"] * (1 - (v / p["v0"]) ** p["delta"] - (ss / np.maximum(s, 0.1)) ** 2)
+
+
+def run_variant(cfg: Path, variant: str, steps: int, warm: int, model: Path) -> float:
+    """ms per step of one variant after ``warm`` steps."""
+    import kidl_sumo
+    libsumo = _import_libsumo()
+    libsumo.start(["sumo", "-c", str(cfg)] + SUMO_ARGS)
+    raw = libsumo._libsumo
+    get_speed, get_leader, set_speed = (raw.vehicle_getSpeed, raw.vehicle_getLeader,
+                                        raw.vehicle_setSpeed)
+    step = libsumo.simulationStep
+    plugin = None
+    try:
+        step()
+        ids = list(libsumo.vehicle.getIDList())
+        if variant == "kidl":
+            plugin = kidl_sumo.attach(libsumo, kidl_vtypes=["all"], model=model,
+                                      listener=False)
+        elif variant == "floor":
+            for vid in ids:
+                libsumo.vehicle.setSpeedMode(vid, SPEED_MODE_BACKSTOP)
+        t0 = 0.0
+        for k in range(steps):
+            if k == warm:
+                t0 = time.perf_counter()
+            if plugin is not None:
+                plugin.step()
+            elif variant == "floor":
+                v = np.fromiter((get_speed(x) for x in ids), float, len(ids))
+                speed = dict(zip(ids, v.tolist()))
+                lead = [get_leader(x, 1000.0) for x in ids]
+                gap = np.array([(d + IDM["s0"]) if lid else np.nan for lid, d in lead])
+                vl = np.array([speed[lid] if lid in speed else (get_speed(lid) if lid
+                               else np.nan) for lid, _ in lead])
+                v_next = np.maximum(v + _numpy_idm(v, gap, vl) * 0.1, 0.0)
+                for x, s in zip(ids, v_next.tolist()):
+                    set_speed(x, s)
+            step()
+        elapsed = time.perf_counter() - t0
+        if plugin is not None:
+            assert plugin.stats.vehicles_controlled == len(ids)
+    finally:
+        libsumo.close()
+    return 1000.0 * elapsed / (steps - warm)
 
 
 def numpy_forward(model: CarFollowingModel):
@@ -65,11 +130,11 @@ def numpy_forward(model: CarFollowingModel):
     sd = {k: v.detach().double().numpy() for k, v in model.module.state_dict().items()}
     if "x_mean" in sd:
         layers = sorted({int(k.split(".")[1]) for k in sd if k.startswith("net.")})
+        training = model.card.metadata.get("training")
+        student = (training.get("student", {}) or {}) if isinstance(training, dict) else {}
         acts = {"tanh": np.tanh, "softplus": lambda z: np.logaddexp(0, z),
                 "silu": lambda z: z / (1 + np.exp(-z))}
-        act = acts[(model.card.metadata.get("training", {}).get("student", {}) or {})
-                   .get("activation", "tanh")] if isinstance(
-            model.card.metadata.get("training"), dict) else np.tanh
+        act = acts[student.get("activation", "tanh")]
 
         def f(x: np.ndarray) -> np.ndarray:
             z = (x - sd["x_mean"]) / sd["x_std"]
@@ -89,37 +154,52 @@ def numpy_forward(model: CarFollowingModel):
 
 
 def bench_inference(model: CarFollowingModel, n: int = 1000, reps: int = 2000) -> None:
-    rng = np.random.default_rng(0)
-    lo, hi = model.domain.lower, model.domain.upper
-    x = lo + rng.random((n, 3)) * (hi - lo)
-    f = numpy_forward(model)
-    np.testing.assert_allclose(f(x), model.predict_rows(x), rtol=1e-4, atol=1e-4)
-    for name, fn in (("torchscript", model.predict_rows), ("numpy", f)):
-        fn(x)
-        t0 = time.perf_counter()
-        for _ in range(reps):
+    import torch
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        rng = np.random.default_rng(0)
+        lo, hi = model.domain.lower, model.domain.upper
+        x = lo + rng.random((n, 3)) * (hi - lo)
+        f = numpy_forward(model)
+        np.testing.assert_allclose(f(x), model.predict_rows(x), rtol=1e-4, atol=1e-4)
+        for name, fn in (("torchscript", model.predict_rows), ("numpy", f)):
             fn(x)
-        print(f"inference batch {n}: {name:12s} {1e6 * (time.perf_counter() - t0) / reps:8.1f} us")
+            t0 = time.perf_counter()
+            for _ in range(reps):
+                fn(x)
+            print(f"inference, batch of {n}: {name:12s} "
+                  f"{1e6 * (time.perf_counter() - t0) / reps:8.1f} us")
+    finally:
+        torch.set_num_threads(before)
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", type=Path, default=None)
-    ap.add_argument("--vehicles", type=int, nargs="+", default=[100, 1000])
-    ap.add_argument("--steps", type=int, default=600)
+    ap.add_argument("--vehicles", type=int, nargs="+", default=[1000])
+    ap.add_argument("--steps", type=int, default=400)
+    ap.add_argument("--warm", type=int, default=50)
+    ap.add_argument("--repeat", type=int, default=2)
     args = ap.parse_args()
     model_path = (args.model or default_model_path()).resolve()
     model = load_model(model_path)
-    print(f"model: {model_path.name}")
+    print(f"model: {model_path.name}; {LANES}-lane road, no FCD, ms/step after "
+          f"{args.warm} warm-up steps, best of {args.repeat}")
     with tempfile.TemporaryDirectory() as tmp:
         for n in args.vehicles:
             folder = Path(tmp) / f"n{n}"
             folder.mkdir()
-            base, sb = ms_per_step(write_queue(folder, n, None, args.steps), 50)
-            kidl, sk = ms_per_step(write_queue(folder, n, model_path, args.steps), 50)
-            assert sk["vehicles_controlled"] == n and sb["vehicles_controlled"] == 0
-            print(f"{n:5d} vehicles: SUMO IDM {base:7.3f} ms/step   KIDL ({model.name}) "
-                  f"{kidl:7.3f} ms/step   ratio {kidl / base:5.2f}x")
+            cfg = write_scenario(folder, n, args.steps, model_path)
+            best = {k: float("inf") for k in ("sumo", "floor", "kidl")}
+            for _ in range(args.repeat):
+                for variant in best:
+                    ms = run_variant(cfg, variant, args.steps, args.warm, model_path)
+                    best[variant] = min(best[variant], ms)
+            print(f"{n:5d} vehicles: SUMO IDM {best['sumo']:7.3f}  floor {best['floor']:7.3f}"
+                  f"  KIDL {best['kidl']:7.3f} ms/step | KIDL/SUMO {best['kidl'] / best['sumo']:5.2f}x"
+                  f"  KIDL/floor {best['kidl'] / best['floor']:5.2f}x (target <= 1.3x)"
+                  f"  floor/SUMO {best['floor'] / best['sumo']:5.2f}x")
     bench_inference(model)
 
 

@@ -6,8 +6,8 @@ KIDL vehicle must stop for is therefore given to it as a leader (DESIGN: "obstac
 * the stop line of a red signal it can still stop for, and of a yellow one it can stop for
   at under :data:`YELLOW_STOP_DECEL` (SUMO's own yellow rule);
 * the stop line of a link where it must yield: a minor, permissive-green, equal, off-blinking,
-  stop or all-way-stop link that SUMO reports as not open or (minor kinds) with a foe
-  approaching; a stop sign also until the vehicle has come to a full stop there;
+  all-way-stop or zipper link that SUMO reports as not open; a stop sign also until the
+  vehicle has come to a full stop there;
 * the end of a lane its route must leave, seen from as far as it needs to stop.
 
 Each is a *standing* leader (speed 0) at that distance. :func:`nearest` keeps, per vehicle,
@@ -40,11 +40,12 @@ STOP_LINE_REACH = 6.0
 
 RED_STATES = frozenset("rRu")
 YELLOW_STATES = frozenset("yY")
-YIELD_ON_FOE_STATES = frozenset("gmos")
-"""Minor kinds: yield while a foe approaches or the link is not open."""
-YIELD_IF_CLOSED_STATES = frozenset("=wZ")
-"""Equal (right before left), all-way stop, zipper: yield while SUMO says not open (their
-foe sets are symmetric: waiting on every foe would deadlock)."""
+YIELD_IF_CLOSED_STATES = frozenset("gmo=wZ")
+"""Permissive green, minor, off-blinking, equal (right before left), all-way stop, zipper:
+a stop line while SUMO reports the link not open. An approaching foe alone does not make one:
+waiting on every foe SUMO announces (``hasFoe``) cut arrivals on a signalised grid to 41 % of
+SUMO's (measured); gap acceptance is left to SUMO's safe speed near junctions (the plugin's
+``junction_safe_speed``)."""
 
 
 def sight_distance(v: np.ndarray) -> np.ndarray:
@@ -58,21 +59,23 @@ def stop_decel(v: float, dist: float) -> float:
 
 
 def link_obstacle(state: str, has_prio: bool, is_open: bool, has_foe: bool, v: float,
-                  dist: float, emergency_decel: float, stopped_here: bool) -> int:
+                  dist: float, decel: float, emergency_decel: float,
+                  stopped_here: bool) -> int:
     """Obstacle kind at a stop line ``dist`` [m] ahead for one link as SUMO reports it.
 
-    ``state`` is SUMO's one-letter link state; ``stopped_here`` whether the vehicle has
-    already stood at this stop line (stop signs need a full stop first).
+    ``state`` is SUMO's one-letter link state; ``decel`` and ``emergency_decel`` the vType's
+    [m/s^2]; ``stopped_here`` whether the vehicle has already stood at this stop line (stop
+    signs need a full stop first). A yellow light counts where stopping needs less than
+    both ``decel`` and :data:`YELLOW_STOP_DECEL`, a red one where it needs at most
+    ``emergency_decel``. ``has_foe`` is not used (see :data:`YIELD_IF_CLOSED_STATES`).
     """
     if state in RED_STATES:
         return RED_LIGHT if stop_decel(v, dist) <= emergency_decel else NONE
     if state in YELLOW_STATES:
-        return YELLOW if stop_decel(v, dist) < YELLOW_STOP_DECEL else NONE
+        return YELLOW if stop_decel(v, dist) < min(decel, YELLOW_STOP_DECEL) else NONE
     if state == "s":
-        return YIELD if (not stopped_here or not is_open or has_foe) else NONE
-    if state in YIELD_ON_FOE_STATES or (state == "O" and not has_prio):
-        return YIELD if (not is_open or has_foe) else NONE
-    if state in YIELD_IF_CLOSED_STATES:
+        return YIELD if (not stopped_here or not is_open) else NONE
+    if state in YIELD_IF_CLOSED_STATES or (state == "O" and not has_prio):
         return YIELD if not is_open else NONE
     return NONE  # 'G', 'M', 'O' with priority: go
 
@@ -87,7 +90,7 @@ def nearest(gap: np.ndarray, v_leader: np.ndarray, kind: np.ndarray, ob_gap: np.
     kind[use] = ob_kind[use]
 
 
-def speed_caps(allowed: np.ndarray, max_speed: np.ndarray) -> np.ndarray:
-    """Highest speed a vehicle may be commanded [m/s]: the lane's allowed speed for it
-    (speedFactor included) and its vType's maxSpeed."""
-    return np.minimum(allowed, max_speed)
+def approach_speed(v_limit: float, dist: float, decel: float) -> float:
+    """Highest speed [m/s] from which braking at ``decel`` [m/s^2] reaches ``v_limit``
+    [m/s] (a slower lane ahead, e.g. a turn) within ``dist`` [m]."""
+    return float(np.sqrt(v_limit * v_limit + 2.0 * decel * max(dist, 0.0)))

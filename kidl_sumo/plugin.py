@@ -75,6 +75,7 @@ class PluginStats:
     vehicle_steps: int = 0  # KIDL vehicle-steps
     clamped_inputs: int = 0  # vehicle-steps with inputs clamped into the model's domain
     model_braking_steps: int = 0  # vehicle-steps where the model itself decelerated
+    hard_braking_steps: int = 0  # of which harder than the vType's decel (up to emergencyDecel)
     speed_capped_steps: int = 0  # commands lowered to the speed cap
     backstop_actions: int = 0  # vehicle-steps SUMO drove below the command (mode 24)
     sumo_safe_interventions: int = 0  # the same for sumo-safe vehicles (mode 25)
@@ -149,7 +150,8 @@ class KidlPlugin:
     def __init__(self, sim: SumoAdapter, *, model: CarFollowingModel | str | Path | None,
                  failsafe: str | Failsafe | None, kidl_vtypes: Sequence[str] | None,
                  base_dir: Path | None, trust_model: bool, record: bool,
-                 color: str | None, torch_threads: int | None = 1) -> None:
+                 color: str | None, torch_threads: int | None = 1,
+                 speed_mode: int | None = None, junction_safe_speed: bool = True) -> None:
         if color is not None and color not in COLOR_MODES:
             raise UserInputError(None, f"color must be one of {COLOR_MODES}, got {color!r}")
         self.sim = sim
@@ -157,6 +159,8 @@ class KidlPlugin:
         self.record = record
         self.color = color
         self.torch_threads = torch_threads
+        self.speed_mode = SPEED_MODE_BACKSTOP if speed_mode is None else int(speed_mode)
+        self.junction_safe_speed = junction_safe_speed
         self._trust = trust_model
         self._base_dir = Path(base_dir) if base_dir is not None else Path.cwd()
         self._forced_failsafe = (Failsafe.parse(failsafe.value if isinstance(failsafe, Failsafe)
@@ -176,6 +180,7 @@ class KidlPlugin:
         self._vehicle_type: dict[str, str] = {}  # KIDL vehicle -> vType
         self._teleporting: set[str] = set()
         self._stopped_at: dict[str, str] = {}  # vehicle -> lane whose stop line it stood at
+        self._safe_near: set[str] = set()  # vehicles switched to mode 25 at a minor link
         self._lane_speed: dict[tuple[str, str], float] = {}  # (lane, vType) -> limit [m/s]
         self._records: list[dict[str, Any]] = []
         self._listener: int | None = None
@@ -290,7 +295,7 @@ class KidlPlugin:
             return
         sf = self.sim.speed_factor(vid)
         self.sim.take(vid, SPEED_MODE_BACKSTOP_SAFE if info.failsafe is Failsafe.SUMO_SAFE
-                      else SPEED_MODE_BACKSTOP)
+                      else self.speed_mode)
         info.group.add(vid, info.row + (sf, float(info.failsafe is Failsafe.KINEMATIC),
                                         float(info.failsafe is Failsafe.SUMO_SAFE)))
         self._vehicle_type[vid] = type_id
@@ -309,6 +314,7 @@ class KidlPlugin:
         if info is not None and vid in info.group.vids:
             info.group.remove(vid)
         self._stopped_at.pop(vid, None)
+        self._safe_near.discard(vid)
 
     # -- types and models --------------------------------------------------------------------
     def _selected(self, type_id: str) -> bool:
@@ -384,8 +390,8 @@ class KidlPlugin:
         v, gap, v_lead, backstop = self._read(g, b, speeds_now)
         kind = np.where(np.isnan(gap), ob.NONE, ob.LEADER).astype(np.int8)
         cap = self._obstacles_and_caps(vids, b, v, gap, v_lead, kind)
-        cmd = compute_step(g.model, v, gap, v_lead, accel_max=b["accel"], decel_max=b["decel"],
-                           max_speed=cap, dt=self.dt, kinematic=b["kinematic"],
+        cmd = compute_step(g.model, v, gap, v_lead, accel_max=b["accel"],
+                           decel_max=b["emergency_decel"], max_speed=cap, dt=self.dt, kinematic=b["kinematic"],
                            emergency_decel=b["emergency_decel"])
         self._command(g, v, cmd.v_next)
         self._count(g, b, v, cap, kind, backstop, cmd)
@@ -425,37 +431,63 @@ class KidlPlugin:
         near = [i for i, ln in enumerate(lanes) if ln in self.junction_lanes
                 or ln in self.lane_end_zone]
         if not near:
+            if self._safe_near and self.junction_safe_speed:
+                self._switch_junction_modes(vids, lanes, set())
             return cap
         ob_gap = np.full(len(vids), np.nan)
         ob_kind = np.zeros(len(vids), dtype=np.int8)
         near_vids = [vids[i] for i in near]
         pos = sim.lane_positions(near_vids)
         sight = ob.sight_distance(v[near])
+        minor_now: set[str] = set()
         for j, i in enumerate(near):
             vid, lane = vids[i], lanes[i]
             to_end = sim.lane_length(lane) - pos[j]  # front bumper to the stop line [m]
             if lane in self.junction_lanes and to_end <= sight[j]:
-                k = self._link_kind(vid, lane, float(v[i]), to_end,
-                                    float(b["emergency_decel"][i]))
-                if k != ob.NONE:
-                    ob_gap[i], ob_kind[i] = to_end, k
+                link = sim.next_link(vid)
+                if link is not None:
+                    if not b["safe"][i]:
+                        minor_now.add(vid)
+                    k = self._link_kind(vid, lane, link, float(v[i]), to_end,
+                                        float(b["decel"][i]), float(b["emergency_decel"][i]))
+                    if k != ob.NONE:
+                        ob_gap[i], ob_kind[i] = to_end, k
+                    via = link[4]
+                    if via:  # slow down for a slower internal lane (a turn) ahead
+                        cap[i] = min(cap[i], ob.approach_speed(
+                            sim.lane_speed(via) * b["speed_factor"][i], to_end,
+                            float(b["decel"][i])))
             if lane in self.lane_end_zone:
                 d = sim.lane_end_distance(vid)
                 if math.isfinite(d) and d <= sight[j] and not d >= ob_gap[i]:
                     ob_gap[i], ob_kind[i] = d, ob.LANE_END
         ob.nearest(gap, v_lead, kind, ob_gap, np.zeros(len(vids)), ob_kind)
+        if self.junction_safe_speed:
+            self._switch_junction_modes(vids, lanes, minor_now)
         return cap
 
-    def _link_kind(self, vid: str, lane: str, v: float, to_end: float,
-                   emergency_decel: float) -> int:
-        link = self.sim.next_link(vid)
-        if link is None:
-            return ob.NONE
+    def _switch_junction_modes(self, vids: list[str], lanes: list[str],
+                               minor_now: set[str]) -> None:
+        """Vehicles within sight of a junction link (``minor_now``) get SUMO's safe speed as a
+        backstop (mode 25: its gap acceptance and the foes inside the junction) until they
+        leave the junction; then mode 24 again. Only mode changes are sent."""
+        inside = self._safe_near
+        want = {v for v, ln in zip(vids, lanes)
+                if v in minor_now or (v in inside and ln[:1] == ":")}
+        mine = inside.intersection(vids)
+        for vid in want - mine:
+            self.sim.take(vid, SPEED_MODE_BACKSTOP_SAFE)
+        for vid in mine - want:
+            self.sim.take(vid, self.speed_mode)
+        self._safe_near = (inside - mine) | want
+
+    def _link_kind(self, vid: str, lane: str, link: tuple, v: float, to_end: float,
+                   decel: float, emergency_decel: float) -> int:
         _, has_prio, is_open, has_foe, _, state, _, _ = link
         if v < ob.STOPPED_SPEED and to_end < ob.STOP_LINE_REACH:
             self._stopped_at[vid] = lane
-        return ob.link_obstacle(state, has_prio, is_open, has_foe, v, to_end, emergency_decel,
-                                self._stopped_at.get(vid) == lane)
+        return ob.link_obstacle(state, has_prio, is_open, has_foe, v, to_end, decel,
+                                emergency_decel, self._stopped_at.get(vid) == lane)
 
     def _lane_caps(self, vids: list[str], lanes: list[str]) -> np.ndarray:
         """Speed limit of each vehicle's lane for its vType, before speedFactor [m/s]."""
@@ -488,7 +520,9 @@ class KidlPlugin:
         s.clamped_inputs += cmd.clamped
         s.model_braking_steps += int(np.count_nonzero(cmd.raw_accel < 0))
         s.speed_capped_steps += int(np.count_nonzero(
-            v + np.clip(cmd.raw_accel, -b["decel"], b["accel"]) * self.dt > cap + 1e-9))
+            v + np.clip(cmd.raw_accel, -b["emergency_decel"], b["accel"]) * self.dt
+            > cap + 1e-9))
+        s.hard_braking_steps += int(np.count_nonzero(cmd.accel < -b["decel"] - 1e-9))
         safe = b["safe"]
         s.backstop_actions += int(np.count_nonzero(backstop & ~safe))
         s.sumo_safe_interventions += int(np.count_nonzero(backstop & safe))
@@ -525,7 +559,7 @@ def _kinematic_bound_mask(g: ModelGroup, v, gap, v_lead, cmd) -> np.ndarray:
         return np.zeros(len(g.vids), dtype=bool)
     from .controller import kinematic_bound
     bound = kinematic_bound(v, gap, v_lead, g.model.domain.dv[1])
-    return b["kinematic"] & (bound < np.clip(cmd.raw_accel, -b["decel"], b["accel"]))
+    return b["kinematic"] & (bound < np.clip(cmd.raw_accel, -b["emergency_decel"], b["accel"]))
 
 
 def _torch_threads(n: int | None) -> int | None:
@@ -571,7 +605,8 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
            failsafe: str | Failsafe | None = None, kidl_vtypes: Sequence[str] | None = None,
            base_dir: str | Path | None = None, trust_model: bool = False,
            record: bool = False, listener: bool = True, color: str | None = None,
-           torch_threads: int | None = 1) -> KidlPlugin:
+           torch_threads: int | None = 1, speed_mode: int | None = None,
+           junction_safe_speed: bool = True) -> KidlPlugin:
     """Drive the KIDL vehicles of a running simulation from now on.
 
     ``conn``: the ``libsumo`` module, the ``traci`` module or a traci ``Connection`` of a
@@ -587,6 +622,11 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
     ``color``: None, "model" or "accel" (for sumo-gui). ``torch_threads``: intra-op threads
     for inference during :meth:`KidlPlugin.step`, restored after it (batches of a few
     thousand rows are fastest on one; extra threads stall on busy cores); None: leave torch's.
+    ``speed_mode``: SUMO speed mode of KIDL vehicles without the sumo-safe failsafe (default
+    :data:`~kidl_sumo.sumo.SPEED_MODE_BACKSTOP`); for experiments. ``junction_safe_speed``:
+    vehicles within sight of a signal, a non-priority link or a turn, and inside that
+    junction, drive in mode 25: SUMO's safe speed (its gap acceptance, foes inside the
+    junction) backs the model up there; counted as backstop actions.
 
     Vehicles already in the network are taken over at once, and, with the listener, the
     first control step runs before this returns.
@@ -595,7 +635,8 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
     plugin = KidlPlugin(sim, model=model, failsafe=failsafe, kidl_vtypes=kidl_vtypes,
                         base_dir=Path(base_dir) if base_dir is not None else None,
                         trust_model=trust_model, record=record, color=color,
-                        torch_threads=torch_threads)
+                        torch_threads=torch_threads, speed_mode=speed_mode,
+                        junction_safe_speed=junction_safe_speed)
     if listener:
         plugin.step()
 

@@ -191,6 +191,7 @@ class SumoAdapter:
         self._get_allowed = pick("getAllowedSpeed")
         self._type_cache: dict[str, TypeBounds] = {}
         self._lane_length: dict[str, float] = {}
+        self._lane_speed: dict[str, float] = {}
 
     # -- time ----------------------------------------------------------------------------------
     @property
@@ -361,16 +362,27 @@ class SumoAdapter:
         return tuple(links[0]) if links else None
 
     def junction_lanes(self) -> frozenset[str]:
-        """Lanes (internal ones included) with a link where a vehicle may have to stop: a
-        signal, a minor/stop/allway/equal/zipper link (see :data:`NON_PRIORITY_STATES`)."""
+        """Lanes (internal ones included) that end at a link where a vehicle may have to stop
+        or slow down: a signal, a minor/stop/allway/equal/zipper link (see
+        :data:`NON_PRIORITY_STATES`), or a link into a slower internal lane (a turn)."""
         lane_api = self.conn.lane
         out = set()
         for ln in lane_api.getIDList():
+            own = lane_api.getMaxSpeed(ln)
             for link in lane_api.getLinks(ln):
-                if link[5] in NON_PRIORITY_STATES or not link[1]:
+                via = link[4]
+                if (link[5] in NON_PRIORITY_STATES or not link[1]
+                        or (via and self.lane_speed(via) < own - 1e-9)):
                     out.add(ln)
                     break
         return frozenset(out)
+
+    def lane_speed(self, lane: str) -> float:
+        """A lane's speed limit [m/s] (read once; see :meth:`lane_limit_for` for live)."""
+        v = self._lane_speed.get(lane)
+        if v is None:
+            v = self._lane_speed[lane] = float(self.conn.lane.getMaxSpeed(lane))
+        return v
 
     def read_fcd(self) -> FcdRows:
         """Position, speed, acceleration and leader of every vehicle in the network."""

@@ -20,7 +20,7 @@ SUMO's warning log is read from the session's log file). Figures, separately for
   ``speeding_vehicle_steps_junction`` on internal lanes; ``vehicle_steps`` all vehicle-steps;
 * ``emergency_stops``: vehicle-steps in SUMO's emergency-stopping list (SUMO forcing a vehicle
   to stand, e.g. "performs emergency stop at the end of lane"); ``lane_end_emergency_stops``
-  those within 1 m of their lane's end (the lane-end warnings);
+  those within 2 m of their lane's end (the lane-end warnings);
 * ``zipper_closed_entries``: entries into a zipper link SUMO reported closed one step before
   (SUMO's own zipper merging does this routinely, so it is not a yield violation);
 * ``teleports``: ``{jam, yield, wrong_lane, collision, other, total}`` (causes from SUMO's
@@ -56,7 +56,7 @@ STOP_LINE_REACH = 2.0
 ``STOP_LINE_REACH`` x (speed x step + 1 m): it may cross the line within the next step."""
 STATS_EVERY = 100
 """Steps between two reads of SUMO's own totals (``info()['sumo_statistics']``)."""
-LANE_END_REACH = 1.0
+LANE_END_REACH = 2.0
 """An emergency stop this close to the lane's end [m] is a lane-end emergency stop."""
 
 

@@ -37,22 +37,23 @@ while sim.time < end and (sim.time < 1 or sim.expects_more()):
         if vid == forced and vid not in seen:
             seen.add(vid)
             sim.conn.vehicle.setSpeedMode(vid, 0)   # no safe speed, no red light, no right of way
+            sim.conn.vehicle.setLaneChangeMode(vid, 0)  # no lane changes either
             sim.conn.vehicle.setSpeed(vid, speed)
     sim.step()
     audit.after_step()
-print(json.dumps(audit.as_dict()["sumo"]))
+print(json.dumps({**audit.as_dict()["sumo"], "info": audit.info()}))
 sim.close()
 """
 
 
-def _write_case(tmp: Path, vehicles: list[str], end: float) -> Path:
+def _write_case(tmp: Path, vehicles: list[str], end: float, net: Path = GRID_NET) -> Path:
     rou = tmp / "case.rou.xml"
     rou.write_text("<routes>\n"
                    '    <vType id="t" vClass="passenger" speedFactor="1" speedDev="0" '
                    'sigma="0"/>\n' + "\n".join(vehicles) + "\n</routes>\n")
     cfg = tmp / "case.sumocfg"
     cfg.write_text(f"""<configuration>
-    <input><net-file value="{GRID_NET}"/><route-files value="{rou}"/></input>
+    <input><net-file value="{net}"/><route-files value="{rou}"/></input>
     <time><begin value="0"/><end value="{end:g}"/><step-length value="0.1"/></time>
     <processing><step-method.ballistic value="true"/><collision.action value="warn"/>
         <collision.check-junctions value="true"/></processing>
@@ -140,6 +141,20 @@ def test_audit_counts_speeding_vehicle_steps(red_case: Path, tmp_path: Path) -> 
     assert fast["max_speed_ratio"] == pytest.approx(16.0 / 13.89, abs=0.01)
     slow = _run_forced(red_case, "red", 14.2, 20)
     assert slow["speeding_vehicle_steps"] == 0 and slow["vehicle_steps"] > 100
+
+
+def test_audit_counts_lane_end_emergency_stops(tmp_path: Path) -> None:
+    """A car held at 20 m/s on the motorway's acceleration lane with lane changes off is
+    stopped by SUMO at the lane's end every step: each is a lane-end emergency stop, and the
+    audit's count is SUMO's own."""
+    veh = ('    <vehicle id="stuck" type="t" depart="0" departSpeed="20" departLane="0">'
+           '<route edges="ramp_on mw_acc mw_b mw_c"/></vehicle>')
+    cfg = _write_case(tmp_path, [veh], 60, ROOT / "networks" / "motorway.net.xml")
+    forced = _run_forced(cfg, "stuck", 20.0, 40)
+    assert forced["lane_end_emergency_stops"] > 20  # one per step once it stands there
+    assert forced["lane_end_emergency_stops"] == forced["emergency_stops"]
+    assert forced["emergency_stops"] == forced["info"]["sumo_statistics"]["safety.emergencyStops"]
+    assert forced["arrivals"] == 0
 
 
 # ------------------------------------------------------------------ KIDL against SUMO -------

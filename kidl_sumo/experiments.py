@@ -21,6 +21,7 @@ from .equilibrium import equilibria
 from .plots import agg_pyplot
 from .errors import UserInputError
 from .model import CarFollowingModel, load_model
+from .outputs import read_fcd
 from .runner import RunConfig, run_scenario
 from .stringtest import STRING_TOLERANCE, leader_speed_profile, string_verdict
 
@@ -143,7 +144,7 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
         scen = write_platoon_scenario(work, model_path, v_e, eq.s, cfg.vehicles, cfg.duration)
         summary = run_scenario(RunConfig(sumocfg=scen, out=work, seed=cfg.seed, plots=False,
                                          scripted={"p000": leader_speed_profile(v_e)}))
-        t, speeds = platoon_speeds(pd.read_parquet(work / "fcd.parquet"), cfg.vehicles)
+        t, speeds = platoon_speeds(read_fcd(work), cfg.vehicles)
         verdict = string_verdict(speeds, v_e, cfg.tolerance)
         row.update({"stable": verdict.stable,
                     "verdict": "string stable" if verdict.stable else "string unstable",
@@ -161,7 +162,7 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
             folder.mkdir(parents=True, exist_ok=True)
             platoon_figure(t, speeds, verdict, v_e, model.name, folder / "platoon.png")
         if cfg.keep_runs:
-            (work / "fcd.parquet").unlink()  # the PNG and norms keep what matters
+            shutil.rmtree(work / "fcd", ignore_errors=True)  # the PNG and norms keep it
         else:
             shutil.rmtree(work, ignore_errors=True)
         results.append(row)
@@ -328,7 +329,7 @@ def run_ring(cfg: RingConfig) -> dict[str, Any]:
     scen = write_ring_scenario(cfg.out, model_path, net, cfg.vehicles, cfg.perturbation,
                                v_start, cfg.duration)
     summary = run_scenario(RunConfig(sumocfg=scen, out=cfg.out, seed=cfg.seed, progress=True))
-    metrics, per_t = ring_metrics(pd.read_parquet(cfg.out / "fcd.parquet"), cfg.warmup)
+    metrics, per_t = ring_metrics(read_fcd(cfg.out), cfg.warmup)
     result = {"model": model.name, "vehicles": cfg.vehicles, "ring_length": total,
               "gap_at_rest_spacing": gap, "start_speed": v_start,
               "perturbation": cfg.perturbation, **metrics,

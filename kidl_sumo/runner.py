@@ -32,7 +32,7 @@ from typing import Any, Callable, Iterator, Sequence
 
 from .errors import UserInputError
 from .outputs import (FCD_FORMATS, FcdParquet, FcdParts, MutedStderr, PartWriter, RunOutputs,
-                      SummaryFile, SumoLog, has_option, prepare_run_folder, route_sumo_outputs,
+                      SpeedStats, SummaryFile, SumoLog, has_option, prepare_run_folder, route_sumo_outputs,
                       sumocfg_outputs)
 from .scenario import check_sumocfg
 
@@ -174,7 +174,7 @@ def _attach(sim, cfg: RunConfig, model):
     return attach(sim.conn, model=model if model is not None else cfg.model,
                   failsafe=cfg.failsafe, kidl_vtypes=cfg.kidl_vtypes,
                   base_dir=Path(cfg.sumocfg).resolve().parent, trust_model=cfg.trust_model,
-                  record=cfg.out is not None and cfg.write_steps, listener=False,
+                  record=True, listener=False,
                   color="model" if cfg.gui else None)
 
 
@@ -198,6 +198,7 @@ class _Traffic:
         self.min_gap = math.inf
         self.routes: dict[str, dict[str, Any]] = {}
         self.scripted_live: list[str] = []
+        self.speeds: SpeedStats | None = None  # KIDL speeds from the records (no FCD)
 
     def before_step(self) -> None:
         """Command the scripted vehicles for the coming step."""
@@ -242,12 +243,16 @@ class _Traffic:
         gap = gap[np.isfinite(gap)]
         if gap.size:
             self.min_gap = min(self.min_gap, float(gap.min()))
+        if self.speeds is not None:
+            self.speeds.add(rec["v"])
 
     def as_dict(self) -> dict[str, Any]:
         return {"vehicles_total": self.departed, "collisions": len(self.pairs),
                 "collision_events": list(self.events), "teleports": self.teleports,
                 "min_gap": self.min_gap if math.isfinite(self.min_gap) else None,
-                "routes": dict(self.routes)}
+                "routes": dict(self.routes),
+                **({**self.speeds.as_dict(), "speed_source": "KIDL vehicles (model inputs)"}
+                   if self.speeds is not None else {"speed_source": "FCD (all vehicles)"})}
 
 
 Observer = Any
@@ -295,6 +300,8 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None,
             traffic = _Traffic(sim, cfg, want_routes=out is not None and cfg.plots
                                and outputs.fcd is not None,
                                x_offsets=getattr(outputs.fcd, "x_offsets", None))
+            if outputs.fcd is None:
+                traffic.speeds = SpeedStats()
             summary.add_source(traffic.as_dict)
             plugin = _attach(sim, cfg, model)
             summary.add_source(lambda: _plugin_summary(plugin))
@@ -345,7 +352,11 @@ def _closing(muted) -> Iterator[None]:
 
 def _plugin_summary(plugin) -> dict[str, Any]:
     models = plugin.models
-    return {**plugin.stats.as_dict(), "models": models,
+    stats = plugin.stats.as_dict()
+    return {**stats, "models": models,
+            # the names earlier summaries used
+            "controlled_vehicle_steps": stats.get("vehicle_steps"),
+            "lane_end_vehicle_steps": (stats.get("obstacle_steps") or {}).get("lane_end"),
             "model": ", ".join(sorted({m["path"] for m in models.values() if m["path"]}))
             or None}
 
@@ -354,7 +365,7 @@ def _loop(sim, plugin, traffic: _Traffic, watchers: list, outputs: RunOutputs,
           summary: SummaryFile, state: dict, progress: "_Progress",
           on_step: Callable[[float], None] | None, end: float | None, muted) -> None:
     """Step until the end time or until no vehicle is left."""
-    record = outputs.steps is not None
+    writer = outputs.steps
     mark = getattr(outputs.fcd, "mark_ready", None)
     steps = 0
     while True:
@@ -371,10 +382,10 @@ def _loop(sim, plugin, traffic: _Traffic, watchers: list, outputs: RunOutputs,
         traffic.after_step()
         for w in watchers:
             w.step()
-        if record:
-            rec = plugin.drain_records()
-            traffic.add_records(rec)
-            outputs.steps.add(rec)
+        rec = plugin.drain_records()
+        traffic.add_records(rec)
+        if writer is not None:
+            writer.add(rec)
         state["steps"] = steps
         if steps % 20 == 0:
             if mark is not None:

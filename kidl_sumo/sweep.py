@@ -664,6 +664,7 @@ def execute_run(spec: RunSpec) -> dict[str, Any]:
                             "executed_pid": os.getpid()}
         if not spec.keep_fcd:
             (tmp / "fcd.parquet").unlink(missing_ok=True)
+            shutil.rmtree(tmp / "fcd", ignore_errors=True)
         # paths inside the summary name the folder the run will have once renamed
         summary = json.loads(json.dumps(summary, default=str).replace(str(tmp), str(final)))
         write_json_atomic(tmp / "summary.json", summary)

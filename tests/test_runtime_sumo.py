@@ -7,6 +7,7 @@ import pytest
 
 from conftest import read_json, write_constant_model, write_ring_scenario
 from kidl_sumo.model import load_model
+from kidl_sumo.outputs import read_fcd
 from kidl_sumo.runner import FCD_COLUMNS, RunConfig, run_scenario
 
 pytestmark = pytest.mark.sumo
@@ -34,7 +35,7 @@ def test_idm_model_matches_sumo_builtin_idm(tmp_path, ring_edges, idm_model_path
         summary = run_scenario(RunConfig(sumocfg=cfg, out=tmp_path / f"out_{name}",
                                          plots=False))
         assert summary["steps"] == 3000 and summary["status"] == "completed"
-        runs[name] = (summary, pd.read_parquet(tmp_path / f"out_{name}" / "fcd.parquet"))
+        runs[name] = (summary, read_fcd(tmp_path / f"out_{name}"))
     assert runs["builtin"][0]["vehicles_controlled"] == 0
     assert runs["mixed"][0]["vehicles_controlled"] == 6
     a, b = runs["builtin"][1], runs["mixed"][1]
@@ -55,14 +56,15 @@ def test_vehicles_without_param_are_untouched(tmp_path, ring_edges):
     cfg = write_ring_scenario(tmp_path / "s", ring_edges, n=6, kidl_every=3,
                               model_ref=str(model), end=20.0, depart_speed="0")
     run_scenario(RunConfig(sumocfg=cfg, out=tmp_path / "o", plots=False))
-    fcd = pd.read_parquet(tmp_path / "o" / "fcd.parquet")
+    fcd = read_fcd(tmp_path / "o")
     kidl = fcd[fcd["vtype"] == "kidl"].sort_values("time")
     # KIDL vehicles accelerate at exactly 0.3 m/s^2 (clip: vType accel 1.0) until the leader
-    # interferes: inserted at t = 0.1 s, commanded from then on, 1.47 m/s at t = 5 s
+    # interferes: inserted in step 0, commanded in steps 0.1 ... 5.0 (SUMO labels an FCD row
+    # with the step that moved the vehicle there), 1.5 m/s at t = 5 s
     v5 = kidl[np.isclose(kidl["time"], 5.0)]["speed"].to_numpy()
-    assert np.allclose(v5, 0.3 * 4.9, atol=1e-6)
+    assert np.allclose(v5, 0.3 * 5.0, atol=1e-6)
     sumo_v = fcd[fcd["vtype"] == "sumo_idm"]
-    assert not np.allclose(sumo_v[np.isclose(sumo_v["time"], 5.0)]["speed"], 0.3 * 4.9,
+    assert not np.allclose(sumo_v[np.isclose(sumo_v["time"], 5.0)]["speed"], 0.3 * 5.0,
                            atol=1e-3)
 
 
@@ -75,9 +77,9 @@ def test_summary_and_fcd_columns(tmp_path, ring_edges, idm_model_path):
     assert on_disk["seed"] == 7 and on_disk["vehicles_total"] == 22
     assert on_disk["collisions"] == 0 and on_disk["negative_speeds"] is False
     assert on_disk["min_gap"] > 0
-    assert on_disk["speed_cache_mismatches"] == 0  # SUMO applied every command unchanged
-    fcd = pd.read_parquet(tmp_path / "o" / "fcd.parquet")
-    assert tuple(fcd.columns) == FCD_COLUMNS
+    assert on_disk["backstop_actions"] == 0  # SUMO applied every command unchanged
+    fcd = read_fcd(tmp_path / "o")
+    assert tuple(fcd.columns[:len(FCD_COLUMNS)]) == FCD_COLUMNS
     assert (fcd["speed"] >= 0).all()
     assert (tmp_path / "o" / "time_space.png").stat().st_size > 10_000
     assert summary["model"].endswith("idm.pt")

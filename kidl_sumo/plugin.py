@@ -190,6 +190,8 @@ class KidlPlugin:
         self._check_type_refs()
         self.junction_lanes = sim.junction_lanes()
         self.lane_end_zone = sim.lane_end_zone()
+        self.merge_lanes = sim.lanes_of_edges_with(
+            self.lane_end_zone | sim.merge_target_lanes() | sim.zipper_lanes())
         self._uniform_speed = self._network_uniform_speed()
         for vid in sim.vehicle_ids():
             self._register(vid)
@@ -430,16 +432,18 @@ class KidlPlugin:
         cap = np.minimum(self._lane_caps(vids, lanes) * b["speed_factor"], b["max_speed"])
         near = [i for i, ln in enumerate(lanes) if ln in self.junction_lanes
                 or ln in self.lane_end_zone]
+        merging = ({vids[i] for i, ln in enumerate(lanes) if ln in self.merge_lanes
+                    and not b["safe"][i]} if self.merge_lanes else set())
         if not near:
-            if self._safe_near and self.junction_safe_speed:
-                self._switch_junction_modes(vids, lanes, set())
+            if (self._safe_near or merging) and self.junction_safe_speed:
+                self._switch_junction_modes(vids, lanes, merging)
             return cap
         ob_gap = np.full(len(vids), np.nan)
         ob_kind = np.zeros(len(vids), dtype=np.int8)
         near_vids = [vids[i] for i in near]
         pos = sim.lane_positions(near_vids)
         sight = ob.sight_distance(v[near])
-        minor_now: set[str] = set()
+        minor_now: set[str] = merging
         for j, i in enumerate(near):
             vid, lane = vids[i], lanes[i]
             to_end = sim.lane_length(lane) - pos[j]  # front bumper to the stop line [m]

@@ -377,6 +377,31 @@ class SumoAdapter:
                     break
         return frozenset(out)
 
+    def lanes_of_edges_with(self, lanes: frozenset[str]) -> frozenset[str]:
+        """Every lane of the (non-internal) edges that hold one of ``lanes``."""
+        lane_api, edge_api = self.conn.lane, self.conn.edge
+        edges = {lane_api.getEdgeID(ln) for ln in lanes if not ln.startswith(":")}
+        return frozenset(f"{e}_{k}" for e in edges for k in range(edge_api.getLaneNumber(e)))
+
+    def merge_target_lanes(self) -> frozenset[str]:
+        """Lanes entered from two or more incoming lanes (merges, zipper merges, the exits of
+        a junction): vehicles from different lanes meet there, cut in where SUMO's junction
+        model lets them."""
+        lane_api = self.conn.lane
+        sources: dict[str, set[str]] = {}
+        for ln in lane_api.getIDList():
+            if ln.startswith(":"):
+                continue
+            for link in lane_api.getLinks(ln):
+                sources.setdefault(link[0], set()).add(ln)
+        return frozenset(ln for ln, src in sources.items() if len(src) > 1)
+
+    def zipper_lanes(self) -> frozenset[str]:
+        """Lanes ending at a zipper link (SUMO's zipper merging decides who goes first)."""
+        lane_api = self.conn.lane
+        return frozenset(ln for ln in lane_api.getIDList()
+                         if any(link[5] == "Z" for link in lane_api.getLinks(ln)))
+
     def lane_speed(self, lane: str) -> float:
         """A lane's speed limit [m/s] (read once; see :meth:`lane_limit_for` for live)."""
         v = self._lane_speed.get(lane)

@@ -212,40 +212,62 @@ def _traj_scenario(tmp_path: Path) -> Path:
                 '<flow id="m" type="sumo" route="sn" begin="0" end="40" period="5"/>', 80)
 
 
-def _trajectories(conn, steps: int) -> dict[tuple[float, str], tuple[float, float]]:
-    out = {}
-    plugin = kidl_sumo.attach(conn)
+def _trajectories(conn, steps: int) -> tuple[dict, dict]:
+    """(time, id) -> (speed, odometer) of every vehicle, and -> (v, raw_accel) of the
+    plugin's rows for KIDL vehicles."""
+    out, rows = {}, {}
+    plugin = kidl_sumo.attach(conn, record=True)
     for _ in range(steps):
         conn.simulationStep()
         t = round(conn.simulation.getTime(), 3)
         for vid in conn.vehicle.getIDList():
             out[(t, vid)] = (conn.vehicle.getSpeed(vid), conn.vehicle.getDistance(vid))
+        _add_rows(rows, plugin.drain_records())
     assert plugin.stats.vehicles_controlled > 5
     plugin.detach()
-    return out
+    return out, rows
 
 
-def test_libsumo_and_traci_loops_give_identical_trajectories(tmp_path):
-    """attach() in a user-written libsumo loop and in a traci loop (headless sumo), same
-    seed: every speed and odometer of every vehicle at every step is the same."""
+def _add_rows(rows: dict, rec) -> None:
+    if rec:
+        for t, vid, v, a in zip(rec["time"], rec["id"], rec["v"], rec["raw_accel"]):
+            rows[(round(float(t), 3), vid)] = (float(v), float(a))
+
+
+def test_libsumo_traci_and_runner_give_identical_trajectories(tmp_path):
+    """attach() in a user-written libsumo loop, in a traci loop (headless sumo) and inside
+    ``kidl-sumo run`` (run_scenario), same seed: every speed and odometer of every vehicle at
+    every step is the same in both loops, and the runner's per-step rows (SUMO's speed read
+    by the plugin, raw model output) match the loops' exactly."""
     import sumolib
     import traci
+    from kidl_sumo.outputs import read_parts
+    from kidl_sumo.runner import RunConfig, run_scenario
     cfg = _traj_scenario(tmp_path)
     sumo = _start(cfg, seed=7)
     try:
-        a = _trajectories(sumo, 700)
+        a, rows_a = _trajectories(sumo, 700)
     finally:
         sumo.close()
     traci.start([sumolib.checkBinary("sumo"), "-c", str(cfg), "--seed", "7"] + SUMO_ARGS,
                 label="plugin-test")
     conn = traci.getConnection("plugin-test")
     try:
-        b = _trajectories(conn, 700)
+        b, rows_b = _trajectories(conn, 700)
     finally:
         conn.close()
     assert len(a) > 2000 and a.keys() == b.keys()
     diff = max(abs(a[k][0] - b[k][0]) + abs(a[k][1] - b[k][1]) for k in a)
     assert diff < 1e-6
+    assert rows_a == rows_b
+    run_scenario(RunConfig(sumocfg=cfg, out=tmp_path / "run", seed=7, end=70.0, plots=False))
+    steps = read_parts(tmp_path / "run" / "kidl_steps")
+    rows_r: dict = {}
+    _add_rows(rows_r, {c: steps[c].tolist() for c in ("time", "id", "v", "raw_accel")})
+    common = rows_r.keys() & rows_a.keys()
+    assert len(common) > 1000 and len(common) >= 0.95 * len(rows_r)
+    assert max(abs(rows_r[k][0] - rows_a[k][0]) + abs(rows_r[k][1] - rows_a[k][1])
+               for k in common) < 1e-6
 
 
 def test_detach_returns_vehicles_to_sumo(tmp_path):

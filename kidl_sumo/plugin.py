@@ -511,9 +511,11 @@ class KidlPlugin:
         last = g.last_cmd
         send = ~((v_next == last) & (v == last))
         idx = np.flatnonzero(send)
-        if idx.size:
+        if idx.size == len(g.vids):
+            self.sim.command(g.vids, v_next)
+        elif idx.size:
             self.sim.command([g.vids[i] for i in idx], v_next[idx])
-            self.stats.commands_sent += int(idx.size)
+        self.stats.commands_sent += int(idx.size)
         g.last_cmd = v_next.copy()
 
     def _count(self, g: ModelGroup, b: dict[str, np.ndarray], v: np.ndarray, cap: np.ndarray,

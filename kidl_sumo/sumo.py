@@ -277,9 +277,8 @@ class SumoAdapter:
 
     def command(self, vids: Sequence[str], speeds: np.ndarray) -> None:
         """setSpeed [m/s] for each vehicle (it holds in SUMO until changed)."""
-        set_speed = self._set_speed
-        for vid, v in zip(vids, speeds.tolist()):
-            set_speed(vid, v)
+        for _ in map(self._set_speed, vids, speeds.tolist()):
+            pass
 
     def set_color(self, vid: str, rgba: tuple[int, ...]) -> None:
         self.conn.vehicle.setColor(vid, rgba)
@@ -302,17 +301,19 @@ class SumoAdapter:
     # -- per-step reads (SUMO's state of this step) ------------------------------------------
     def speeds(self, vids: Sequence[str]) -> np.ndarray:
         """Speeds [m/s] read from SUMO."""
-        get_speed = self._get_speed
-        return np.fromiter((get_speed(v) for v in vids), dtype=float, count=len(vids))
+        return np.array(list(map(self._get_speed, vids)), dtype=float)
 
     def leaders(self, vids: Sequence[str], lookahead: float = LEADER_LOOKAHEAD
                 ) -> tuple[list[str], np.ndarray]:
-        """Leader ids ('' for none) and SUMO's leader distances [m] (gap minus minGap)."""
+        """Leader ids ('' for none) and SUMO's leader distances [m] (gap minus minGap; NaN
+        for none)."""
         get_leader = self._get_leader
         pairs = [get_leader(v, lookahead) for v in vids]
-        lid = [(p[0] if p else "") for p in pairs]
-        dist = np.fromiter(((p[1] if p and p[0] else np.nan) for p in pairs), dtype=float,
-                           count=len(vids))
+        if None in pairs:  # traci answers None where libsumo answers ('', -1)
+            pairs = [p or ("", -1.0) for p in pairs]
+        lid = [p[0] for p in pairs]
+        dist = np.array([p[1] for p in pairs], dtype=float)
+        dist[~np.array(list(map(bool, lid)), dtype=bool)] = np.nan
         return lid, dist
 
     def lanes(self, vids: Sequence[str]) -> list[str]:

@@ -77,6 +77,7 @@ class PluginStats:
     model_braking_steps: int = 0  # vehicle-steps where the model itself decelerated
     hard_braking_steps: int = 0  # of which harder than the vType's decel (up to emergencyDecel)
     speed_capped_steps: int = 0  # commands lowered to the speed cap
+    lane_change_capped_steps: int = 0  # caps lowered by SUMO's lane-change speed requests
     backstop_actions: int = 0  # vehicle-steps SUMO drove below the command (mode 24)
     sumo_safe_interventions: int = 0  # the same for sumo-safe vehicles (mode 25)
     kinematic_interventions: int = 0  # commands lowered by the kinematic failsafe
@@ -151,7 +152,8 @@ class KidlPlugin:
                  failsafe: str | Failsafe | None, kidl_vtypes: Sequence[str] | None,
                  base_dir: Path | None, trust_model: bool, record: bool,
                  color: str | None, torch_threads: int | None = 1,
-                 speed_mode: int | None = None, junction_safe_speed: bool = True) -> None:
+                 speed_mode: int | None = None, junction_safe_speed: bool = True,
+                 lane_change_speeds: bool = False) -> None:
         if color is not None and color not in COLOR_MODES:
             raise UserInputError(None, f"color must be one of {COLOR_MODES}, got {color!r}")
         self.sim = sim
@@ -161,6 +163,7 @@ class KidlPlugin:
         self.torch_threads = torch_threads
         self.speed_mode = SPEED_MODE_BACKSTOP if speed_mode is None else int(speed_mode)
         self.junction_safe_speed = junction_safe_speed
+        self.lane_change_speeds = lane_change_speeds
         self._trust = trust_model
         self._base_dir = Path(base_dir) if base_dir is not None else Path.cwd()
         self._forced_failsafe = (Failsafe.parse(failsafe.value if isinstance(failsafe, Failsafe)
@@ -434,6 +437,8 @@ class KidlPlugin:
                 or ln in self.lane_end_zone]
         merging = ({vids[i] for i, ln in enumerate(lanes) if ln in self.merge_lanes
                     and not b["safe"][i]} if self.merge_lanes else set())
+        if self.lane_change_speeds and self.merge_lanes:
+            self._lane_change_caps(vids, lanes, b, cap)
         if not near:
             if (self._safe_near or merging) and self.junction_safe_speed:
                 self._switch_junction_modes(vids, lanes, merging)
@@ -469,6 +474,26 @@ class KidlPlugin:
         if self.junction_safe_speed:
             self._switch_junction_modes(vids, lanes, minor_now)
         return cap
+
+    def _lane_change_caps(self, vids: list[str], lanes: list[str], b: dict[str, np.ndarray],
+                          cap: np.ndarray) -> None:
+        """SUMO's lane-change speed requests on merge edges (in place): where SUMO's own
+        model, lane-change adjustments included (``getSpeedWithoutTraCI``, last step), drove
+        slower than the vehicle's speed cap while its lane-change model is busy (blocked,
+        urgent, blocking a merging vehicle), that speed plus one step of acceleration caps
+        the command."""
+        idx = [i for i, ln in enumerate(lanes) if ln in self.merge_lanes]
+        if not idx:
+            return
+        sub = [vids[i] for i in idx]
+        own = self.sim.speeds_without_traci(sub)
+        busy = self.sim.lane_change_busy(sub)
+        for j, i in enumerate(idx):
+            if busy[j]:
+                limit = max(own[j], 0.0) + b["accel"][i] * self.dt
+                if limit < cap[i]:
+                    cap[i] = limit
+                    self.stats.lane_change_capped_steps += 1
 
     def _switch_junction_modes(self, vids: list[str], lanes: list[str],
                                minor_now: set[str]) -> None:
@@ -612,7 +637,7 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
            base_dir: str | Path | None = None, trust_model: bool = False,
            record: bool = False, listener: bool = True, color: str | None = None,
            torch_threads: int | None = 1, speed_mode: int | None = None,
-           junction_safe_speed: bool = True) -> KidlPlugin:
+           junction_safe_speed: bool = True, lane_change_speeds: bool = False) -> KidlPlugin:
     """Drive the KIDL vehicles of a running simulation from now on.
 
     ``conn``: the ``libsumo`` module, the ``traci`` module or a traci ``Connection`` of a
@@ -633,6 +658,10 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
     vehicles within sight of a signal, a non-priority link or a turn, and inside that
     junction, drive in mode 25: SUMO's safe speed (its gap acceptance, foes inside the
     junction) backs the model up there; counted as backstop actions.
+    ``lane_change_speeds``: on merge edges, SUMO's lane-change speed requests cap the
+    command (see :meth:`KidlPlugin._lane_change_caps`; counted). Off by default: on the
+    motorway scenario it changed arrivals from 205 to 203 (measured), for two more calls
+    per vehicle there.
 
     Vehicles already in the network are taken over at once, and, with the listener, the
     first control step runs before this returns.
@@ -642,7 +671,8 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
                         base_dir=Path(base_dir) if base_dir is not None else None,
                         trust_model=trust_model, record=record, color=color,
                         torch_threads=torch_threads, speed_mode=speed_mode,
-                        junction_safe_speed=junction_safe_speed)
+                        junction_safe_speed=junction_safe_speed,
+                        lane_change_speeds=lane_change_speeds)
     if listener:
         plugin.step()
 

@@ -159,6 +159,11 @@ equal/right-before-left (=), off-blinking (o), zipper (Z). 'G' and 'M' have prio
 an unsignalled junction whose priority is the link's own."""
 
 
+LC_BUSY_BITS = (1 << 8) | (0xF << 9) | (1 << 16) | (1 << 17) | (1 << 20)
+"""Lane-change state bits (SUMO's LaneChangeAction): LCA_URGENT, LCA_BLOCKED (4 bits),
+LCA_AMBLOCKINGLEADER, LCA_AMBLOCKINGFOLLOWER, LCA_AMBLOCKINGFOLLOWER_DONTBRAKE."""
+
+
 class SumoAdapter:
     """One running SUMO simulation seen through libsumo or traci (module or Connection).
 
@@ -189,6 +194,8 @@ class SumoAdapter:
         self._get_pos = pick("getLanePosition")
         self._get_links = pick("getNextLinks")
         self._get_allowed = pick("getAllowedSpeed")
+        self._get_own_speed = pick("getSpeedWithoutTraCI")
+        self._get_lc_state = pick("getLaneChangeState")
         self._type_cache: dict[str, TypeBounds] = {}
         self._lane_length: dict[str, float] = {}
         self._lane_speed: dict[str, float] = {}
@@ -315,6 +322,17 @@ class SumoAdapter:
         dist = np.array([p[1] for p in pairs], dtype=float)
         dist[~np.array(list(map(bool, lid)), dtype=bool)] = np.nan
         return lid, dist
+
+    def speeds_without_traci(self, vids: Sequence[str]) -> np.ndarray:
+        """The speed SUMO's own model (car following and lane-change adjustments) chose for
+        each vehicle in the last step, before the commanded speed replaced it [m/s]."""
+        return np.array(list(map(self._get_own_speed, vids)), dtype=float)
+
+    def lane_change_busy(self, vids: Sequence[str]) -> list[bool]:
+        """Whether the lane-change model of each vehicle is working on a change (urgent or
+        blocked, either side) or helping one (blocking a merging leader/follower)."""
+        get = self._get_lc_state
+        return [bool((get(v, 1)[0] | get(v, -1)[0]) & LC_BUSY_BITS) for v in vids]
 
     def lanes(self, vids: Sequence[str]) -> list[str]:
         get_lane = self._get_lane

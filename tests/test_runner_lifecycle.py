@@ -195,3 +195,16 @@ def test_model_is_loaded_once(tmp_path, ring_edges, idm_model_path):
                           timeout=120, env=_env())
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip().splitlines()[-1] == "1"
+
+
+def test_kidl_vtypes_choose_the_driven_vehicles(tmp_path, ring_edges, idm_model_path):
+    cfg = write_ring_scenario(tmp_path / "s", ring_edges, n=6, kidl_every=2,
+                              model_ref="idm", end=1.0)
+    counts = {}
+    for which in ("none", "kidl,sumo_idm", "passenger"):
+        proc = _cli("run", str(cfg), "--out", str(tmp_path / which), "--no-progress",
+                    "--no-plot", "--kidl-vtypes", which, "--model", str(idm_model_path))
+        assert proc.returncode == 0, proc.stderr
+        counts[which] = _strict_load(proc.stdout)["vehicles_controlled"]
+    # the ring's vTypes have the default vClass passenger
+    assert counts == {"none": 0, "kidl,sumo_idm": 6, "passenger": 6}

@@ -23,6 +23,7 @@ SUMO's warning log is read from the session's log file). Figures, separately for
   those within 2 m of their lane's end (the lane-end warnings);
 * ``zipper_closed_entries``: entries into a zipper link SUMO reported closed one step before
   (SUMO's own zipper merging does this routinely, so it is not a yield violation);
+* ``mean_speed`` over the group's vehicle-steps [m/s];
 * ``teleports``: ``{jam, yield, wrong_lane, collision, other, total}`` (causes from SUMO's
   live teleport statistics, read in the steps a teleport starts), and ``arrivals``;
 * ``backstop_interventions``: for KIDL vehicles the value of ``backstop()`` (the driving
@@ -95,12 +96,16 @@ class Counts:
     arrivals: int = 0
     junction_entries: int = 0  # watched links entered (signalised or give-way)
     max_speed_ratio: float = 0.0  # highest speed / allowed speed seen [-]
+    speed_sum: float = 0.0  # sum of speeds over vehicle-steps [m/s]
     yield_violations_by_state: dict[str, int] = field(default_factory=dict)
 
     def as_dict(self) -> dict[str, Any]:
         d = asdict(self)
         d["teleports"] = self.teleports.as_dict()
         d["max_speed_ratio"] = round(self.max_speed_ratio, 4)
+        d["mean_speed"] = (round(self.speed_sum / self.vehicle_steps, 4) if self.vehicle_steps
+                           else None)  # [m/s]
+        del d["speed_sum"]
         return d
 
 
@@ -339,6 +344,7 @@ class Audit:
             c.vehicle_steps += m
             if not m:
                 continue
+            c.speed_sum += float(v[mask].sum())
             f = fast & mask
             nf = int(np.count_nonzero(f))
             if nf:
@@ -378,6 +384,8 @@ class Audit:
 def totals(d: dict[str, dict[str, Any]]) -> dict[str, Any]:
     """Both groups of :meth:`Audit.as_dict` added up (teleports per cause too)."""
     out: dict[str, Any] = {}
+    steps = sum(g.get("vehicle_steps", 0) for g in d.values())
+    mean = sum((g.get("mean_speed") or 0.0) * g.get("vehicle_steps", 0) for g in d.values())
     for group in d.values():
         for k, v in group.items():
             if isinstance(v, dict):
@@ -388,6 +396,8 @@ def totals(d: dict[str, dict[str, Any]]) -> dict[str, Any]:
                 out.setdefault(k, v)
             elif k == "max_speed_ratio":
                 out[k] = max(out.get(k, 0.0), v)
+            elif k == "mean_speed":
+                out[k] = round(mean / steps, 4) if steps else None
             else:
                 out[k] = out.get(k, 0) + v
     return out

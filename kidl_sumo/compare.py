@@ -42,7 +42,7 @@ FIGURES: tuple[tuple[str, str], ...] = (
     ("teleports_yield", "  yield"),
     ("teleports_wrong_lane", "  wrong lane"),
     ("backstop_interventions", "backstop interventions (KIDL)"),
-    ("mean_travel_speed", "mean speed [m/s]"),
+    ("mean_travel_speed", "mean speed, all vehicle-steps [m/s]"),
     ("wall_seconds", "wall time [s]"),
 )
 """(key in a run's figures, row label); the figures :func:`figures` extracts."""
@@ -87,7 +87,7 @@ def figures(summary: dict[str, Any]) -> dict[str, Any]:
                                            if kidl.get("vehicle_steps") else None),
                 "kidl_vehicle_steps": kidl.get("vehicle_steps", 0),
                 "vehicle_steps": tot.get("vehicle_steps", 0),
-                "mean_travel_speed": summary.get("mean_speed"),
+                "mean_travel_speed": tot.get("mean_speed"),
                 "wall_seconds": summary.get("wall_seconds"),
                 "status": summary.get("status")})
     out["kidl_share"] = (out["kidl_vehicle_steps"] / out["vehicle_steps"]

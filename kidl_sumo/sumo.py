@@ -1,9 +1,12 @@
-"""The libsumo adapter: the only module of the project that calls libsumo.
+"""The SUMO adapter: the only module of the project that calls libsumo or traci.
 
-Side effects, all undone by :meth:`SumoSession.close`:
+:class:`SumoAdapter` wraps a running simulation (the libsumo module, the traci module or a
+traci Connection: one code path for both backends, raw libsumo bindings on the hot path);
+:class:`SumoSession` starts one (libsumo in this process, or sumo / sumo-gui over TraCI).
 
-* starts one SUMO simulation in this process (libsumo: one per process);
-* sets the speed mode of the vehicles handed to :meth:`SumoSession.take_control`;
+Side effects of a session, all undone by :meth:`SumoSession.close`:
+
+* starts one SUMO simulation (libsumo: one per process);
 * writes SUMO's error log to a temporary file, read back into error messages.
 
 SUMO is found through the ``eclipse-sumo`` wheel (``import sumo`` sets SUMO_HOME), so no
@@ -27,10 +30,6 @@ from .errors import SumoError
 
 log = logging.getLogger(__name__)
 
-SPEED_MODE_MODEL_ONLY = 32
-"""Legacy speed mode (old runner): SUMO applies the commanded speed unchanged."""
-SPEED_MODE_SUMO_SAFE = 33
-"""Legacy speed mode (old runner): as 32, but SUMO may lower the speed to its safe speed."""
 SPEED_MODE_BACKSTOP = 24
 """Speed mode of KIDL vehicles (failsafe none/kinematic): bits 8 (right of way at junctions)
 and 16 (brake for red lights) stay SUMO's as a backstop; no safe speed, no accel/decel checks,
@@ -111,20 +110,6 @@ class TypeBounds:
     max_speed: float  # vehicle's maximum speed [m/s]
     length: float  # [m]
     emergency_decel: float = 9.0  # [m/s^2]
-
-
-@dataclass
-class LeaderState:
-    """What the model needs for a batch of vehicles, read in one pass."""
-
-    speed: np.ndarray  # follower speed [m/s]
-    gap: np.ndarray  # net gap bumper to bumper [m] (SUMO's leader distance + minGap); nan if none
-    leader_speed: np.ndarray  # [m/s]; nan if no leader
-    leader_id: list[str]
-
-    @property
-    def has_leader(self) -> np.ndarray:
-        return ~np.isnan(self.gap)
 
 
 @dataclass
@@ -579,10 +564,6 @@ class SumoSession(SumoAdapter):
         args += list(extra_args)
         self.args = args
         self._open = False
-        self._controlled: set[str] = set()
-        self._known_speed: dict[str, float] = {}  # legacy runner: speeds commanded [m/s]
-        self._commanded: set[str] = set()
-        self._cache_speeds = True
         failure: Exception | None = None
         with _captured_stderr() as captured:
             try:
@@ -596,9 +577,6 @@ class SumoSession(SumoAdapter):
                             ) from failure
         self.libsumo = conn  # legacy name: the libsumo module or the traci Connection
         SumoAdapter.__init__(self, conn)
-        self._raw_get_speed = self._get_speed
-        self._raw_get_leader = self._get_leader
-        self._raw_set_speed = self._set_speed
         self._open = True
 
     @staticmethod
@@ -653,86 +631,6 @@ class SumoSession(SumoAdapter):
         except Exception as exc:
             raise SumoError(self.sumocfg, f"SUMO stopped at t={self.time:.1f} s: "
                                           f"{self._sumo_error_text() or exc}") from exc
-
-    # -- legacy control (the old runner loop; the plugin uses SumoAdapter's methods) ----------
-    def take_control(self, vid: str, *, sumo_safe: bool = False) -> None:
-        """Hand a vehicle's speed to the caller (speed mode 32, or 33 with SUMO's safe speed).
-
-        In mode 32 SUMO applies a commanded speed unchanged, so the adapter remembers what it
-        commanded and does not read it back every step (:meth:`resync_speeds` checks this).
-        In mode 33 SUMO may change it, so speeds are always read.
-        """
-        self.libsumo.vehicle.setSpeedMode(vid, SPEED_MODE_SUMO_SAFE if sumo_safe
-                                          else SPEED_MODE_MODEL_ONLY)
-        self._controlled.add(vid)
-        self._cache_speeds = self._cache_speeds and not sumo_safe
-
-    def forget(self, vid: str) -> None:
-        """Drop a vehicle that left the network."""
-        self._controlled.discard(vid)
-        self._known_speed.pop(vid, None)
-        self._commanded.discard(vid)
-
-    def invalidate_speeds(self, vids: Sequence[str]) -> None:
-        """Forget remembered speeds (teleported vehicles): they are read on the next pass."""
-        for vid in vids:
-            self._known_speed.pop(vid, None)
-            self._commanded.discard(vid)
-
-    def resync_speeds(self) -> int:
-        """Read every controlled vehicle's speed; return how many differed from the command."""
-        get_speed = self._raw_get_speed
-        mismatches = 0
-        for vid, v in list(self._known_speed.items()):
-            actual = get_speed(vid)
-            if abs(actual - v) > 1e-9:
-                mismatches += 1
-                self._known_speed[vid] = actual
-        return mismatches
-
-    def read_leader_states(self, vids: Sequence[str], min_gaps: np.ndarray,
-                           lookahead: float = LEADER_LOOKAHEAD) -> LeaderState:
-        """Speed, net gap (SUMO's leader distance + minGap) and leader speed, one pass.
-
-        Uses libsumo's raw bindings (the Python wrappers double the cost of each call).
-        """
-        get_speed, get_leader = self._raw_get_speed, self._raw_get_leader
-        known = self._known_speed
-        speed_list = [known.get(vid) for vid in vids]
-        if None in speed_list:
-            speed_list = [get_speed(vid) if v is None else v
-                          for vid, v in zip(vids, speed_list)]
-        leaders = [get_leader(vid, lookahead) for vid in vids]
-        lid = [ld for ld, _ in leaders]
-        dist = np.fromiter((d for _, d in leaders), dtype=float, count=len(vids))
-        has = np.fromiter((bool(ld) for ld in lid), dtype=bool, count=len(vids))
-        nan = float("nan")
-        vl_list = [(known.get(ld) if ld else nan) for ld in lid]
-        if None in vl_list:
-            vl_list = [get_speed(ld) if w is None else w for ld, w in zip(lid, vl_list)]
-        gap = np.where(has, dist + min_gaps, np.nan)
-        return LeaderState(speed=np.array(speed_list, dtype=float), gap=gap,
-                           leader_speed=np.array(vl_list, dtype=float), leader_id=lid)
-
-    def set_speeds(self, vids: Sequence[str], speeds: np.ndarray) -> None:
-        """Command speeds [m/s] for the next step.
-
-        A commanded speed persists in SUMO, so in mode 32 a vehicle whose command is unchanged
-        (a queue standing still, cruising at a capped speed) is not commanded again.
-        """
-        set_speed = self._raw_set_speed
-        values = speeds.tolist()
-        if not self._cache_speeds:
-            for vid, v in zip(vids, values):
-                set_speed(vid, v)
-            return
-        known = self._known_speed
-        for vid, v in zip(vids, values):
-            if known.get(vid) != v or vid not in self._commanded:
-                set_speed(vid, v)
-                self._commanded.add(vid)
-        known.update(zip(vids, values))
-
 
 
 # -- audit ---------------------------------------------------------------------------------------

@@ -211,6 +211,10 @@ def compare(sumocfg: Path, *, out: Path, model: Path | None = None,
         v.summary = run_variant(v, out, model=model, end=end, seed=seed, failsafe=failsafe,
                                 sumo_args=sumo_args or [])
         figs.append(figures(v.summary))
+        if v.kidl_vtypes != "none" and not figs[-1]["kidl_vehicle_steps"] and not quiet:
+            print(f"kidl-sumo compare: warning: no vehicle of '{v.label}' was KIDL (no vType "
+                  "carries kidl.model; give --kidl-vtypes, e.g. passenger or all)",
+                  file=sys.stderr, flush=True)
         if not quiet:
             print(f"kidl-sumo compare: [{i}/{len(variants)}] {v.label} done in "
                   f"{time.perf_counter() - t0:.0f} s", file=sys.stderr, flush=True)

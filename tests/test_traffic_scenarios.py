@@ -24,6 +24,20 @@ pytestmark = pytest.mark.sumo
 
 # ------------------------------------------------------------------ the audit itself ---------
 
+def test_totals_add_groups_and_weight_the_mean_speed() -> None:
+    from kidl_sumo.audit import Counts, totals
+    a, b = Counts(collisions=2, vehicle_steps=100, speed_sum=1000.0), Counts(
+        collisions=1, vehicle_steps=300, speed_sum=600.0, max_speed_ratio=1.2)
+    a.teleports.jam, b.teleports.jam, b.teleports.total = 1, 2, 2
+    d = {"kidl": {**a.as_dict(), "backstop_interventions": 5},
+         "sumo": {**b.as_dict(), "backstop_interventions": None}}
+    t = totals(d)
+    assert t["collisions"] == 3 and t["vehicle_steps"] == 400
+    assert t["mean_speed"] == pytest.approx(1600.0 / 400)
+    assert t["teleports"]["jam"] == 3 and t["max_speed_ratio"] == pytest.approx(1.2)
+    assert t["backstop_interventions"] == 5
+
+
 _FORCED = """
 import json, sys
 from kidl_sumo.sumo import SumoSession

@@ -176,10 +176,11 @@ def _lane_drop_scenario(tmp_path: Path) -> Path:
 
 def test_cars_on_a_lane_drop_merge_without_emergency_stops(tmp_path):
     """KIDL cars on the ending lane slow down for its end (a standing obstacle seen from far
-    enough to stop) and merge: no emergency stop, no collision, no teleport, all arrive."""
+    enough to stop) and merge: no emergency stop, no collision, no teleport, all arrive, and
+    no KIDL vehicle-step above 1.05x its allowed speed."""
     cfg = _lane_drop_scenario(tmp_path)
     sumo = _start(cfg)
-    emergency, collisions, teleports, arrived = set(), 0, 0, set()
+    emergency, collisions, teleports, arrived, over = set(), 0, 0, set(), 0
     try:
         plugin = kidl_sumo.attach(sumo, failsafe="none")
         while sumo.simulation.getMinExpectedNumber() > 0 and sumo.simulation.getTime() < 200:
@@ -188,13 +189,16 @@ def test_cars_on_a_lane_drop_merge_without_emergency_stops(tmp_path):
             collisions += sumo.simulation.getCollidingVehiclesNumber()
             teleports += sumo.simulation.getStartingTeleportNumber()
             arrived.update(sumo.simulation.getArrivedIDList())
+            for vid in plugin.vehicles:
+                over += (sumo.vehicle.getSpeed(vid)
+                         > 1.05 * sumo.vehicle.getAllowedSpeed(vid) + 1e-9)
         stats = plugin.stats
         plugin.detach()
     finally:
         sumo.close()
     kidl_arrived = {v for v in arrived if v.startswith("drop")}
     assert stats.vehicles_controlled == 10 and len(kidl_arrived) == 10
-    assert not emergency and collisions == 0 and teleports == 0
+    assert not emergency and collisions == 0 and teleports == 0 and over == 0
     assert stats.obstacle_steps["lane_end"] > 0
 
 
@@ -312,3 +316,28 @@ def test_kidl_vtypes_selects_by_class_and_none(tmp_path):
         finally:
             sumo.close()
         assert flows == expect, sel
+
+
+def test_type_distribution_ids_are_not_vtypes(tmp_path):
+    """A vTypeDistribution with one KIDL member: only that member's vehicles are KIDL, and
+    the distribution id never shows up as a KIDL vType (whatever the seed draws)."""
+    net = _net(tmp_path, '<node id="a" x="0" y="0"/><node id="b" x="500" y="0"/>',
+               '<edge id="ab" from="a" to="b" numLanes="1" speed="13.9"/>')
+    cfg = _cfg(tmp_path, net, '<vTypeDistribution id="car">'
+               '<vType id="car_sumo" probability="0.5"/>'
+               f'<vType id="car_kidl" probability="0.5"><param key="kidl.model" value="{KIDL}"/>'
+               '</vType></vTypeDistribution><route id="r" edges="ab"/>'
+               '<flow id="f" type="car" route="r" begin="0" end="60" period="3"/>', 80)
+    for seed in (1, 2):
+        sumo = _start(cfg, seed=seed)
+        try:
+            plugin = kidl_sumo.attach(sumo)
+            types = set()
+            for _ in range(600):
+                sumo.simulationStep()
+                types.update(sumo.vehicle.getTypeID(v) for v in plugin.vehicles)
+            models = plugin.models
+            plugin.detach()
+        finally:
+            sumo.close()
+        assert set(models) == {"car_kidl"} and types == {"car_kidl"}

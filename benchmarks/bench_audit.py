@@ -3,8 +3,8 @@
 
 Two cases, SUMO's own models only (the audit's cost does not depend on who drives):
 
-* ``queue``: 1,000 vehicles on the straight 12 km road (benchmarks/bench_runtime.py's queue,
-  driving off): the per-vehicle speed check dominates;
+* ``queue``: 1,000 vehicles standing in a queue on the straight 12 km road, driving off (SUMO's
+  IDM): the per-vehicle speed check dominates;
 * ``grid``: the full signalised grid (scenarios/grid/grid.sumocfg, 9 signals, 236 watched
   links) from t = 200 s, where the per-lane and per-signal reads dominate.
 
@@ -23,10 +23,31 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from kidl_sumo.audit import Audit  # noqa: E402
 from kidl_sumo.sumo import SumoSession  # noqa: E402
+
+
+SPACING = 11.0
+"""Front-to-front distance in the initial queue [m]."""
+
+
+def write_queue(folder: Path, n: int, end: float) -> Path:
+    """``n`` SUMO-IDM cars standing in one queue on the 12 km road."""
+    net = ROOT / "networks" / "straight_12km.net.xml"
+    lines = ["<routes>", '<vType id="car" length="5" minGap="2" accel="2.6" decel="4.5" '
+             'tau="1.2" maxSpeed="30" speedDev="0" carFollowModel="IDM"/>',
+             '<route id="road" edges="road"/>']
+    x0 = n * SPACING + 10
+    lines += [f'<vehicle id="q{i:04d}" type="car" route="road" depart="0" departPos='
+              f'"{x0 - i * SPACING:.2f}" departSpeed="0" insertionChecks="none"/>'
+              for i in range(n)]
+    (folder / "queue.rou.xml").write_text("\n".join(lines + ["</routes>"]))
+    cfg = folder / "queue.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{net}"/><route-files '
+                   f'value="queue.rou.xml"/></input><time><end value="{end:g}"/></time>'
+                   "</configuration>")
+    return cfg
 
 
 def measure(cfg: Path, steps: int, warm: int) -> dict:
@@ -57,9 +78,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=300)
     args = ap.parse_args(argv)
-    from bench_runtime import write_queue
     with tempfile.TemporaryDirectory() as tmp:
-        queue = write_queue(Path(tmp), 1000, None, 2000)
+        queue = write_queue(Path(tmp), 1000, 200.0)
         cases = {"queue (1,000 vehicles)": measure(queue, args.steps, 20),
                  "grid (full scenario, t >= 200 s)": measure(
                      ROOT / "scenarios" / "grid" / "grid.sumocfg", args.steps, 2000)}

@@ -40,7 +40,7 @@ SUMMARY_REFRESH_SECONDS = 5.0
 """summary.json is rewritten at most this often during a run [s wall clock]."""
 PART_SECONDS = 5.0
 """A new closed FCD / kidl_steps part is cut at least this often while data comes in [s wall]."""
-PART_BYTES = 64 << 20
+PART_BYTES = 16 << 20
 """... or as soon as this much FCD CSV has accumulated [bytes]."""
 PART_ROWS = 200_000
 """kidl_steps rows buffered before a part is written."""
@@ -404,14 +404,17 @@ class FcdParts:
             cut = len(data) if final else data.rfind(b"\n") + 1
             if cut <= 0:
                 return 0
-            chunk = data[:cut]
-            if final and not chunk.endswith(b"\n"):
-                chunk += b"\n"
-            table = pacsv.read_csv(
-                pa.py_buffer(self._header + chunk),
+            if final and not data.endswith(b"\n"):
+                data += b"\n"
+                cut += 1
+            names = self._header.decode().strip().split(";")
+            table = pacsv.read_csv(  # zero-copy view of the complete lines
+                pa.py_buffer(memoryview(data)[:cut]),
+                read_options=pacsv.ReadOptions(column_names=names),
                 parse_options=pacsv.ParseOptions(delimiter=";"),
                 convert_options=pacsv.ConvertOptions(
                     column_types=_csv_types(self._header), strings_can_be_null=False))
+            del data
             table = _vehicle_rows(table)
             if table.num_rows:
                 table = self._add_x(_tidy_fcd(table))

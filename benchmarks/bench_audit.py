@@ -6,7 +6,8 @@ Two cases, SUMO's own models only (the audit's cost does not depend on who drive
 * ``queue``: 1,000 vehicles standing in a queue on the straight 12 km road, driving off (SUMO's
   IDM): the per-vehicle speed check dominates;
 * ``grid``: the full signalised grid (scenarios/grid/grid.sumocfg, 9 signals, 236 watched
-  links) from t = 200 s, where the per-lane and per-signal reads dominate.
+  links) from t = 200 s, where the per-lane and per-signal reads dominate;
+* the same grid with every car KIDL: the step timed is the plugin's step + SUMO's step.
 
 Each step is timed twice: ``simulationStep`` alone and ``Audit.after_step`` alone; the ratio is
 audit time / step time (0.10 = the audit adds 10 % to the step).
@@ -50,16 +51,26 @@ def write_queue(folder: Path, n: int, end: float) -> Path:
     return cfg
 
 
-def measure(cfg: Path, steps: int, warm: int) -> dict:
+def measure(cfg: Path, steps: int, warm: int, kidl: bool = False) -> dict:
+    """ms per step of SUMO's step (with the KIDL plugin's step when ``kidl``) and of the
+    audit."""
     sim = SumoSession(cfg, seed=1)
+    plugin = None
     try:
+        if kidl:
+            from kidl_sumo.plugin import attach
+            plugin = attach(sim.conn, kidl_vtypes=["all"], failsafe="none", listener=False)
         for _ in range(warm):
+            if plugin is not None:
+                plugin.step()
             sim.step()
-        audit = Audit(sim, set())
+        audit = Audit.for_plugin(sim, plugin) if plugin is not None else Audit(sim, set())
         t_step = t_audit = 0.0
         vehicles = 0
         for _ in range(steps):
             t0 = time.perf_counter()
+            if plugin is not None:
+                plugin.step()
             sim.step()
             t1 = time.perf_counter()
             audit.after_step()
@@ -82,8 +93,10 @@ def main(argv: list[str] | None = None) -> int:
         queue = write_queue(Path(tmp), 1000, 200.0)
         cases = {"queue (1,000 vehicles)": measure(queue, args.steps, 20),
                  "grid (full scenario, t >= 200 s)": measure(
-                     ROOT / "scenarios" / "grid" / "grid.sumocfg", args.steps, 2000)}
-    print("| case | vehicles | SUMO step [ms] | audit [ms] | audit / step |")
+                     ROOT / "scenarios" / "grid" / "grid.sumocfg", args.steps, 2000),
+                 "grid, all cars KIDL (plugin step + SUMO step)": measure(
+                     ROOT / "scenarios" / "grid" / "grid.sumocfg", args.steps, 2000, True)}
+    print("| case | vehicles | step [ms] | audit [ms] | audit / step |")
     print("| --- | ---: | ---: | ---: | ---: |")
     for name, r in cases.items():
         print(f"| {name} | {r['vehicles']:.0f} | {r['step_ms']:.2f} | {r['audit_ms']:.2f} | "

@@ -75,6 +75,13 @@ def _error_lines(text: str) -> str:
     return " | ".join(dict.fromkeys(keep[:8]))
 
 
+def _one_line(text: str) -> str:
+    """A multi-line SUMO/TraCI message as one line, without retry and quit notices."""
+    lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
+    keep = [ln for ln in lines if not ln.startswith(("Retrying", "Quitting"))]
+    return " | ".join(keep or lines)
+
+
 class _Captured:
     text: str = ""
 
@@ -571,7 +578,8 @@ class SumoSession(SumoAdapter):
             except Exception as exc:  # libsumo/traci raise TraCIException / FatalTraCIError
                 failure = exc
         if failure is not None:
-            text = (self._sumo_error_text() or _error_lines(captured.text) or str(failure))
+            text = (self._sumo_error_text() or _error_lines(captured.text)
+                    or _one_line(str(failure)))
             self._cleanup_log()
             raise SumoError(self.sumocfg, f"SUMO failed to load the scenario: {text}"
                             ) from failure

@@ -341,3 +341,16 @@ def test_type_distribution_ids_are_not_vtypes(tmp_path):
         finally:
             sumo.close()
         assert set(models) == {"car_kidl"} and types == {"car_kidl"}
+
+
+@pytest.mark.parametrize("backend", ["libsumo", "traci"])
+def test_load_error_is_one_line_with_sumos_reason(tmp_path, backend):
+    """A route over an unknown edge: one line naming the edge and SUMO's reason line."""
+    from kidl_sumo.errors import SumoError
+    from kidl_sumo.sumo import SumoSession
+    cfg = _cfg(tmp_path, ROOT / "networks" / "ring_230.net.xml",
+               '<vehicle id="v" depart="0"><route edges="nope"/></vehicle>', 10)
+    with pytest.raises(SumoError) as err:
+        SumoSession(cfg, backend=backend)
+    text = str(err.value)
+    assert "\n" not in text and "'nope'" in text and "route can not be build" in text

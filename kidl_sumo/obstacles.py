@@ -16,6 +16,8 @@ per-step assembly in :mod:`kidl_sumo.plugin`.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 NONE, LEADER, RED_LIGHT, YELLOW, YIELD, LANE_END = range(6)
@@ -93,4 +95,4 @@ def nearest(gap: np.ndarray, v_leader: np.ndarray, kind: np.ndarray, ob_gap: np.
 def approach_speed(v_limit: float, dist: float, decel: float) -> float:
     """Highest speed [m/s] from which braking at ``decel`` [m/s^2] reaches ``v_limit``
     [m/s] (a slower lane ahead, e.g. a turn) within ``dist`` [m]."""
-    return float(np.sqrt(v_limit * v_limit + 2.0 * decel * max(dist, 0.0)))
+    return math.sqrt(v_limit * v_limit + 2.0 * decel * max(dist, 0.0))

@@ -443,11 +443,14 @@ class KidlPlugin:
             if (self._safe_near or merging) and self.junction_safe_speed:
                 self._switch_junction_modes(vids, lanes, merging)
             return cap
-        ob_gap = np.full(len(vids), np.nan)
-        ob_kind = np.zeros(len(vids), dtype=np.int8)
+        n = len(vids)
+        ob_gap, ob_kind = [math.nan] * n, [ob.NONE] * n
         near_vids = [vids[i] for i in near]
-        pos = sim.lane_positions(near_vids)
-        sight = ob.sight_distance(v[near])
+        pos = sim.lane_positions(near_vids).tolist()
+        sight = ob.sight_distance(v[near]).tolist()
+        v_l, cap_l = v.tolist(), cap.tolist()
+        decel, emerg = b["decel"].tolist(), b["emergency_decel"].tolist()
+        sf, safe = b["speed_factor"].tolist(), b["safe"].tolist()
         minor_now: set[str] = merging
         for j, i in enumerate(near):
             vid, lane = vids[i], lanes[i]
@@ -455,22 +458,22 @@ class KidlPlugin:
             if lane in self.junction_lanes and to_end <= sight[j]:
                 link = sim.next_link(vid)
                 if link is not None:
-                    if not b["safe"][i]:
+                    if not safe[i]:
                         minor_now.add(vid)
-                    k = self._link_kind(vid, lane, link, float(v[i]), to_end,
-                                        float(b["decel"][i]), float(b["emergency_decel"][i]))
+                    k = self._link_kind(vid, lane, link, v_l[i], to_end, decel[i], emerg[i])
                     if k != ob.NONE:
                         ob_gap[i], ob_kind[i] = to_end, k
                     via = link[4]
                     if via:  # slow down for a slower internal lane (a turn) ahead
-                        cap[i] = min(cap[i], ob.approach_speed(
-                            sim.lane_speed(via) * b["speed_factor"][i], to_end,
-                            float(b["decel"][i])))
+                        cap_l[i] = min(cap_l[i], ob.approach_speed(
+                            sim.lane_speed(via) * sf[i], to_end, decel[i]))
             if lane in self.lane_end_zone:
                 d = sim.lane_end_distance(vid)
                 if math.isfinite(d) and d <= sight[j] and not d >= ob_gap[i]:
                     ob_gap[i], ob_kind[i] = d, ob.LANE_END
-        ob.nearest(gap, v_lead, kind, ob_gap, np.zeros(len(vids)), ob_kind)
+        cap[:] = cap_l
+        ob.nearest(gap, v_lead, kind, np.array(ob_gap), np.zeros(n),
+                   np.array(ob_kind, dtype=np.int8))
         if self.junction_safe_speed:
             self._switch_junction_modes(vids, lanes, minor_now)
         return cap

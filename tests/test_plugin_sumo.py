@@ -354,3 +354,26 @@ def test_load_error_is_one_line_with_sumos_reason(tmp_path, backend):
         SumoSession(cfg, backend=backend)
     text = str(err.value)
     assert "\n" not in text and "'nope'" in text and "route can not be build" in text
+
+
+def test_colours_for_sumo_gui(tmp_path):
+    """color="model" paints each KIDL vehicle once in its model's colour; color="accel"
+    every step by the raw model acceleration (constant 0.5 m/s^2: green-ish)."""
+    model = write_constant_model(tmp_path / "half.pt", 0.5)
+    cfg = _cfg(tmp_path, ROOT / "networks" / "straight_12km.net.xml",
+               KIDL_TYPE.replace(str(KIDL), str(model)) + '<route id="r" edges="road"/>'
+               '<vehicle id="car" type="kidl" route="r" depart="0" departSpeed="0"/>', 30)
+    colours = {}
+    for mode in ("model", "accel"):
+        sumo = _start(cfg)
+        try:
+            plugin = kidl_sumo.attach(sumo, color=mode)
+            for _ in range(5):
+                sumo.simulationStep()
+            colours[mode] = tuple(sumo.vehicle.getColor("car"))
+            plugin.detach()
+        finally:
+            sumo.close()
+    assert colours["model"] == kidl_sumo.plugin._PALETTE[0]
+    r, g, b, _ = colours["accel"]
+    assert g == 200 and r == b < 200

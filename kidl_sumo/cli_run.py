@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 from pathlib import Path
@@ -75,7 +76,10 @@ def _run(args: argparse.Namespace) -> int:
                     trust_model=args.trust_model)
     check_config(cfg)
     try:
-        summary = run_scenario(cfg)
+        # stdout is the summary's alone: whatever prints during the run (traci's connection
+        # retries, a library's chatter) goes to stderr
+        with contextlib.redirect_stdout(sys.stderr):
+            summary = run_scenario(cfg)
     except KeyboardInterrupt as exc:
         _print_summary(exc)
         print("kidl-sumo: interrupted" + (" (SIGTERM)" if isinstance(exc, Terminated) else ""),

@@ -208,3 +208,27 @@ def test_kidl_vtypes_choose_the_driven_vehicles(tmp_path, ring_edges, idm_model_
         counts[which] = _strict_load(proc.stdout)["vehicles_controlled"]
     # the ring's vTypes have the default vClass passenger
     assert counts == {"none": 0, "kidl,sumo_idm": 6, "passenger": 6}
+
+
+def test_traci_backend_matches_libsumo_and_keeps_stdout_clean(tmp_path, ring_edges):
+    """The TraCI backend (what --gui uses, here headless) drives the same trajectories; traci's
+    own prints ('Retrying in 1 seconds') do not reach stdout."""
+    cfg = write_ring_scenario(tmp_path / "s", ring_edges, n=8, kidl_every=2,
+                              model_ref="idm", end=5.0)
+    code = ("import sys\n"
+            "from kidl_sumo.cli import main\n"
+            "import kidl_sumo.runner as r\n"
+            "real = r.RunConfig\n"
+            "r.RunConfig = lambda *a, **k: real(*a, **{**k, 'backend': 'traci'})\n"
+            "sys.exit(main(sys.argv[1:]))\n")
+    proc = subprocess.run([sys.executable, "-c", code, "run", str(cfg), "--out",
+                           str(tmp_path / "traci"), "--no-progress", "--no-plot"],
+                          capture_output=True, text=True, timeout=180, env=_env())
+    assert proc.returncode == 0, proc.stderr
+    assert _strict_load(proc.stdout)["status"] == "completed"
+    ref = _cli("run", str(cfg), "--out", str(tmp_path / "libsumo"), "--no-progress",
+               "--no-plot")
+    assert ref.returncode == 0, ref.stderr
+    a, b = read_fcd(tmp_path / "traci"), read_fcd(tmp_path / "libsumo")
+    assert len(a) == len(b) > 0
+    assert np.abs(a["speed"].to_numpy() - b["speed"].to_numpy()).max() < 1e-9

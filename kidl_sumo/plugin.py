@@ -417,8 +417,11 @@ class KidlPlugin:
         gap = dist + b["min_gap"]
         get_speed = self.sim.get_speed
         nan = math.nan
-        v_lead = np.array([(speeds_now[ld] if ld in speeds_now else get_speed(ld)) if ld
-                           else nan for ld in lid], dtype=float)
+        known = speeds_now.get
+        v_lead = [known(ld) if ld else nan for ld in lid]
+        if None in v_lead:  # leaders that are not KIDL vehicles read so far
+            v_lead = [get_speed(ld) if w is None else w for ld, w in zip(lid, v_lead)]
+        v_lead = np.array(v_lead, dtype=float)
         last = g.last_cmd
         backstop = np.isfinite(last) & (v < last - INTERVENTION_TOLERANCE)
         return v, gap, v_lead, backstop

@@ -308,7 +308,7 @@ class SumoAdapter:
         for none)."""
         get_leader = self._get_leader
         pairs = [get_leader(v, lookahead) for v in vids]
-        if None in pairs:  # traci answers None where libsumo answers ('', -1)
+        if self.backend == "traci" and None in pairs:  # traci: None, libsumo: ('', -1)
             pairs = [p or ("", -1.0) for p in pairs]
         lid = [p[0] for p in pairs]
         dist = np.array([p[1] for p in pairs], dtype=float)

@@ -550,7 +550,8 @@ _OUTPUT_OPT = re.compile(r"^--[a-z0-9.-]*-output$|^--(?:log|message-log|error-lo
 
 
 def _is_output_option(name: str) -> bool:
-    return bool(_OUTPUT_OPT.match(name)) or name in ("--save-state.files",)
+    return bool(_OUTPUT_OPT.match(name)) or name in ("--save-state.files", "--netstate-dump",
+                                                      "--ndump", "--save-configuration")
 
 
 def route_sumo_outputs(args: Sequence[str], out: Path | None) -> tuple[list[str], dict[str, str]]:

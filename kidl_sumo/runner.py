@@ -145,10 +145,12 @@ def open_outputs(cfg: RunConfig, out: Path | None) -> tuple[RunOutputs, list[str
         args += ["--precision", str(FCD_PRECISION)]
     if out is None:
         return outputs, args
-    if not has_option(args, "--log", "-l", "--message-log"):
+    own = outputs.sumo_outputs  # the .sumocfg's and the command line's outputs
+    if not (has_option(args, "--log", "-l", "--message-log") or "log" in own
+            or "message-log" in own):
         outputs.sumo_log = SumoLog(out / "sumo.log")
         args += outputs.sumo_log.sumo_args
-    if cfg.write_fcd and not has_option(args, "--fcd-output"):
+    if cfg.write_fcd and not has_option(args, "--fcd-output") and "fcd-output" not in own:
         period = None if abs(cfg.fcd_period - cfg.step_length) < 1e-9 else cfg.fcd_period
         if cfg.fcd_format == "parts":
             outputs.fcd = FcdParts(out / "fcd", period, part_seconds=cfg.part_seconds,

@@ -6,7 +6,8 @@ import json
 from pathlib import Path
 
 from .errors import UserInputError
-from .model import load_model
+from .files import dumps_strict
+from .model import load_model, read_card
 
 SUMMARY_KEYS = ("scenario", "model", "seed", "status", "steps", "sim_seconds", "wall_seconds",
                 "vehicles_total", "vehicles_controlled", "collisions", "teleports",
@@ -37,9 +38,15 @@ def register(sub: argparse._SubParsersAction) -> None:
                      help="extra SUMO option, repeatable, e.g. --sumo-arg=--scale=1.5")
     run.set_defaults(func=_run)
 
-    ins = sub.add_parser("inspect", help="print a model's card (metadata, domain, stability)")
+    ins = sub.add_parser("inspect", help="print a model's card (metadata, domain, stability) "
+                                         "without loading or running the model")
     ins.add_argument("model", type=Path)
     ins.add_argument("--json", action="store_true", help="print the raw kidl.json")
+    ins.add_argument("--check", action="store_true",
+                     help="also load the model and check its graph and a probe batch")
+    ins.add_argument("--trust-model", action="store_true",
+                     help="with --check: let the model use operators outside the tensor-op "
+                          "allowlist (a model file is code: only for files you trust)")
     ins.set_defaults(func=_inspect)
 
 
@@ -63,9 +70,13 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _inspect(args: argparse.Namespace) -> int:
-    model = load_model(args.model)
+    card = read_card(args.model)  # reads kidl.json from the archive, runs nothing
     if args.json:
-        print(json.dumps(model.card.metadata, indent=2))
+        print(dumps_strict(card.metadata, indent=2))
     else:
-        print("\n".join(model.card.summary_lines()))
+        print("\n".join(card.summary_lines()))
+    if args.check:
+        load_model(args.model, trust_model=args.trust_model)
+        print("check:         contract OK (graph allowlist"
+              + (" skipped: --trust-model" if args.trust_model else "") + ", load probe)")
     return 0

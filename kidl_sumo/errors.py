@@ -12,6 +12,11 @@ class UserInputError(Exception):
         self.rule = rule
         super().__init__(f"{path}: {rule}" if path is not None else rule)
 
+    def __reduce__(self) -> tuple:
+        """Pickle by (path, rule) and attributes, so errors cross process boundaries (sweep
+        workers) intact; the default would call ``cls(message)`` and fail."""
+        return (self.__class__, (self.path, self.rule), self.__dict__)
+
 
 class SumoError(UserInputError):
     """SUMO refused to start or failed mid-run; the message carries SUMO's own text."""

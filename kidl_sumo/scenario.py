@@ -4,6 +4,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Sequence
 
 from lxml import etree
 
@@ -30,11 +31,28 @@ def default_model_path() -> Path:
     return kidl if kidl.is_file() else d / "idm.pt"
 
 
-def resolve_model_ref(ref: str, base_dir: Path, where: str) -> Path:
+def _inside(path: Path, root: Path) -> bool:
+    try:
+        path.relative_to(root)
+        return True
+    except ValueError:
+        return False
+
+
+def resolve_model_ref(ref: str, base_dir: Path, where: str, *, trust_model: bool = False,
+                      roots: Sequence[Path] = ()) -> Path:
     """Path of the model named by a vType param: 'default', a name in models/, or a path.
 
-    Paths are relative to the .sumocfg's folder. Raises :class:`UserInputError` when missing.
+    Paths are relative to the .sumocfg's folder. A model file is code, and a scenario may come
+    from anyone: the resolved file (symlinks followed) must lie inside ``base_dir``'s folder
+    tree, the shipped models folder (:func:`models_dir`) or one of ``roots`` (folders the
+    caller vouches for, e.g. a sweep's original scenario folder), unless ``trust_model``.
+    Raises :class:`UserInputError` when the value is empty, the model missing or outside.
     """
+    if not ref.strip():
+        raise UserInputError(where, f"{KIDL_MODEL_PARAM}={ref!r} is empty: name a model file, "
+                                    f"a model in {models_dir()}, or '{DEFAULT_MODEL_REF}' "
+                                    "(or remove the param to leave the vType to SUMO)")
     ref = ref.strip()
     if ref == DEFAULT_MODEL_REF:
         path = default_model_path()
@@ -44,7 +62,40 @@ def resolve_model_ref(ref: str, base_dir: Path, where: str) -> Path:
     if not path.is_file():
         raise UserInputError(where, f"{KIDL_MODEL_PARAM}={ref!r} names a missing model "
                                     f"(looked for {path} and in {models_dir()})")
-    return path.resolve()
+    path = path.resolve()
+    allowed = [Path(base_dir).resolve(), models_dir().resolve(),
+               *(Path(r).resolve() for r in roots)]
+    if not trust_model and not any(_inside(path, r) for r in allowed):
+        raise UserInputError(where, f"{KIDL_MODEL_PARAM}={ref!r} resolves to {path}, outside "
+                                    f"the scenario's folder {allowed[0]} and the shipped "
+                                    f"models {allowed[1]}; a model file is code: copy it there "
+                                    "or pass --trust-model")
+    return path
+
+
+def kidl_model_params(files: Sequence[Path]) -> dict[str, str]:
+    """vType id -> raw ``kidl.model`` value, from route/additional files (lxml, no SUMO).
+
+    Raises :class:`UserInputError` for an empty or blank value, which SUMO's own API cannot
+    tell apart from a missing param (the vType would silently stay SUMO-driven)."""
+    out: dict[str, str] = {}
+    for f in files:
+        try:
+            for _, vtype in etree.iterparse(str(f), tag="vType", huge_tree=True):
+                for prm in vtype.iter("param"):
+                    if prm.get("key") != KIDL_MODEL_PARAM:
+                        continue
+                    value = prm.get("value", "")
+                    if not value.strip():
+                        raise UserInputError(f, f"vType {vtype.get('id')}: "
+                                                f"{KIDL_MODEL_PARAM}={value!r} is empty: name "
+                                                f"a model file, a model in models/, or "
+                                                f"'{DEFAULT_MODEL_REF}' (or remove the param)")
+                    out[str(vtype.get("id"))] = value
+                vtype.clear(keep_tail=True)
+        except etree.XMLSyntaxError as exc:
+            raise UserInputError(f, f"malformed XML ({exc})") from exc
+    return out
 
 
 @dataclass
@@ -56,6 +107,7 @@ class ScenarioFiles:
     route_files: list[Path] = field(default_factory=list)
     additional_files: list[Path] = field(default_factory=list)
     end: float | None = None  # [s]
+    kidl_models: dict[str, str] = field(default_factory=dict)  # vType id -> kidl.model value
 
 
 def _values(root: etree._Element, tag: str) -> list[str]:
@@ -66,7 +118,8 @@ def _values(root: etree._Element, tag: str) -> list[str]:
 
 
 def check_sumocfg(path: str | Path) -> ScenarioFiles:
-    """Refuse a missing or malformed .sumocfg, or one whose net/route files are missing."""
+    """Refuse a missing or malformed .sumocfg, one whose net/route files are missing, or one with
+    an empty ``kidl.model`` param (see :func:`kidl_model_params`)."""
     path = Path(path)
     if not path.is_file():
         raise UserInputError(path, "scenario file not found")
@@ -88,6 +141,7 @@ def check_sumocfg(path: str | Path) -> ScenarioFiles:
                     + [(a, "additional") for a in files.additional_files]):
         if not f.is_file():
             raise UserInputError(path, f"{what} file {f.name} not found (looked at {f})")
+    files.kidl_models = kidl_model_params(files.route_files + files.additional_files)
     ends = _values(root, "end")
     if ends:
         try:

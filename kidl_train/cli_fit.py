@@ -5,12 +5,12 @@ Also runnable alone as ``python -m kidl_train.cli_fit`` (same subcommands).
 from __future__ import annotations
 
 import argparse
-import json
 import logging
 import sys
 from pathlib import Path
 from typing import Any
 
+from kidl_sumo.files import write_json_atomic
 from kidl_train.cli import UserError
 
 log = logging.getLogger(__name__)
@@ -34,6 +34,12 @@ def cmd_fit(args: argparse.Namespace) -> int:
         cfg.train.threads = args.threads
     res = fit_files(args.labels, cfg, args.out, extra_labels=args.extra_labels,
                     style=args.style, progress=not args.no_progress, name=args.name)
+    if args.pt2:  # the same model and card as a torch.export archive beside it
+        from kidl_sumo.model import read_card, save_model
+
+        pt2 = Path(args.out).with_suffix(".pt2")
+        save_model(res.model, pt2, read_card(args.out).metadata)
+        print(f"wrote {pt2} (torch.export, same card)")
     m, st = res.metrics, res.stability
     mm = st.get("min_string_margin")
     print(f"wrote {args.out}: variant {cfg.variant}, test WMAPE {m.get('test_wmape', float('nan')):.3f}"
@@ -57,7 +63,7 @@ def cmd_stability(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     name = Path(args.model).stem
-    (out / f"{name}_stability.json").write_text(json.dumps(rep, indent=1))
+    write_json_atomic(out / f"{name}_stability.json", rep, indent=1)
     pngs = plot_stability(rep, out, name)
     mm = rep.get("min_string_margin")
     print(f"{args.model}: {verdict(rep)}; monotonicity violations "
@@ -119,7 +125,7 @@ def cmd_sweep_theta(args: argparse.Namespace) -> int:
                "seed": seed, "config": args.config, "rows": rows, "chosen_theta_str": chosen,
                "rule": "smallest theta_str whose model is string stable at every equilibrium "
                        "and monotone on the grid"}
-    (out / "theta_sweep.json").write_text(json.dumps(summary, indent=1))
+    write_json_atomic(out / "theta_sweep.json", summary, indent=1)
     png = plot_theta_sweep([r["theta_str"] for r in rows], [r["test_wmape"] for r in rows],
                            [r["min_string_margin"] for r in rows], out / "theta_sweep.png",
                            chosen)
@@ -147,6 +153,9 @@ def register(subparsers: Any) -> None:
     p.add_argument("--labels", required=True, help="recorded label set or label cache (.jsonl[.gz])")
     p.add_argument("--out", required=True, help="model file to write (.pt)")
     p.add_argument("--name", default=None, help="model name in the card (default: file stem)")
+    p.add_argument("--pt2", action="store_true",
+                   help="also write the model as a torch.export archive (<out stem>.pt2); an "
+                        "--out ending in .pt2 writes only that format")
     _common(p)
     p.set_defaults(func=cmd_fit)
 

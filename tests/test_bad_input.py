@@ -97,7 +97,7 @@ def test_model_wrong_shape(ring_cfg, tmp_path):
 
 def test_model_nan_output(ring_cfg, tmp_path):
     path = _save_raw(NaNOut(), tmp_path / "nan.pt")
-    _assert_one_line_error(_cli("inspect", str(path)), "nan.pt", "non-finite output")
+    _assert_one_line_error(_cli("inspect", str(path), "--check"), "nan.pt", "non-finite output")
 
 
 def test_model_missing_metadata(ring_cfg, tmp_path):

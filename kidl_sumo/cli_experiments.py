@@ -2,9 +2,9 @@
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
+from .files import dumps_strict
 from .errors import UserInputError
 from .scenario import default_model_path
 from .stringtest import STRING_TOLERANCE
@@ -76,6 +76,6 @@ def _ring(args: argparse.Namespace) -> int:
     result = run_ring(RingConfig(model=model, out=out, vehicles=args.vehicles,
                                  length=args.length, duration=args.duration,
                                  perturbation=args.perturbation))
-    print(json.dumps(result, indent=2))
+    print(dumps_strict(result, indent=2))
     print(f"outputs: {out}/ring_result.json, {out}/speed_std.png, {out}/time_space.png")
     return 0

@@ -63,7 +63,7 @@ def _run(args: argparse.Namespace) -> int:
                     progress=not args.no_progress, write_fcd=not args.no_fcd,
                     fcd_period=args.fcd_period)
     summary = run_scenario(cfg)
-    print(json.dumps({k: summary.get(k) for k in SUMMARY_KEYS}, indent=2))
+    print(dumps_strict({k: summary.get(k) for k in SUMMARY_KEYS}, indent=2))
     print(f"outputs: {out}/summary.json" + ("" if args.no_fcd else
                                             f", {out}/fcd.parquet, {out}/time_space.png"))
     return 0

@@ -5,7 +5,6 @@ through :func:`kidl_sumo.runner.run_scenario` and analyse the FCD.
 """
 from __future__ import annotations
 
-import json
 import logging
 import math
 import shutil
@@ -18,6 +17,7 @@ import numpy as np
 import pandas as pd
 
 from .equilibrium import equilibria
+from .files import write_json_atomic
 from .plots import agg_pyplot
 from .errors import UserInputError
 from .model import CarFollowingModel, load_model
@@ -141,7 +141,9 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
         folder = cfg.out / f"v{v_e:g}"
         work = folder if cfg.keep_runs else Path(tempfile.mkdtemp(prefix="kidl-platoon-"))
         scen = write_platoon_scenario(work, model_path, v_e, eq.s, cfg.vehicles, cfg.duration)
+        # the model path is the user's choice (--model), not a scenario's: pass it as such
         summary = run_scenario(RunConfig(sumocfg=scen, out=work, seed=cfg.seed, plots=False,
+                                         model=model_path,
                                          scripted={"p000": leader_speed_profile(v_e)}))
         t, speeds = platoon_speeds(pd.read_parquet(work / "fcd.parquet"), cfg.vehicles)
         verdict = string_verdict(speeds, v_e, cfg.tolerance)
@@ -169,7 +171,7 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
                  row["max_difference"], margin)
     pd.DataFrame(results).drop(columns=["norms"], errors="ignore").to_csv(
         cfg.out / "results.csv", index=False)
-    (cfg.out / "results.json").write_text(json.dumps(results, indent=2, default=float))
+    write_json_atomic(cfg.out / "results.json", results, indent=2, default=float)
     if cfg.plots:
         verdict_figure(results, model.name, cfg.out / "verdicts.png")
     return results
@@ -327,13 +329,14 @@ def run_ring(cfg: RingConfig) -> dict[str, Any]:
     v_start = float(speeds[ok].max()) if ok.any() else 0.0
     scen = write_ring_scenario(cfg.out, model_path, net, cfg.vehicles, cfg.perturbation,
                                v_start, cfg.duration)
-    summary = run_scenario(RunConfig(sumocfg=scen, out=cfg.out, seed=cfg.seed, progress=True))
+    summary = run_scenario(RunConfig(sumocfg=scen, out=cfg.out, seed=cfg.seed, progress=True,
+                                     model=model_path))
     metrics, per_t = ring_metrics(pd.read_parquet(cfg.out / "fcd.parquet"), cfg.warmup)
     result = {"model": model.name, "vehicles": cfg.vehicles, "ring_length": total,
               "gap_at_rest_spacing": gap, "start_speed": v_start,
               "perturbation": cfg.perturbation, **metrics,
               "collisions": summary["collisions"], "min_gap": summary["min_gap"]}
-    (cfg.out / "ring_result.json").write_text(json.dumps(result, indent=2))
+    write_json_atomic(cfg.out / "ring_result.json", result, indent=2)
     plt = agg_pyplot()
     fig, ax = plt.subplots(figsize=(8, 3.5), dpi=110)
     ax.plot(per_t.index, per_t["std"], label="speed std across vehicles")

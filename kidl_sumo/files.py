@@ -33,8 +33,9 @@ def dumps_strict(data: Any, **kwargs: Any) -> str:
 
     Objects json cannot encode are written as ``str(obj)`` (paths, enums), as before.
     """
-    kwargs.setdefault("default", str)
-    return json.dumps(strict_jsonable(data), allow_nan=False, **kwargs)
+    fallback = kwargs.pop("default", None) or str
+    return json.dumps(strict_jsonable(data), allow_nan=False,
+                      default=lambda obj: strict_jsonable(fallback(obj)), **kwargs)
 
 
 def write_json_atomic(path: Path, data: Any, **kwargs: Any) -> None:

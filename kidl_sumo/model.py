@@ -314,12 +314,21 @@ def check_output(path: str, x: np.ndarray, out: Any, when: str = "at run time") 
                                      f" {when} for input {format_row(x[0])} (rule: float "
                                      "output)", x[0])
     try:
-        a = out.detach().cpu().numpy().astype(np.float64)  # a copy: never a view of x
+        if out.dtype == torch.float64:
+            a = out.numpy()
+            if np.may_share_memory(a, x):  # e.g. ``return x[:, 0]``: never hand out a view
+                a = a.copy()
+        elif out.dtype == torch.float32:
+            a = out.numpy().astype(np.float64)
+        else:  # float16, bfloat16: numpy has no bfloat16
+            a = out.to(torch.float64).numpy()
     except Exception as exc:  # noqa: BLE001 - sparse/quantized/odd tensors
         raise ModelOutputError(path, f"output not readable as an array {when} "
                                      f"({_first_line(exc)}; rule: dense CPU float output)",
                                x[0]) from exc
-    finite = np.isfinite(a)
+    if math.isfinite(a.sum()):  # NaN and inf propagate through a sum: the cheap common case
+        return a
+    finite = np.isfinite(a)  # a non-finite sum: NaN/inf, or finite values overflowing
     if not finite.all():
         i = int(np.flatnonzero(~finite)[0])
         what = "NaN" if np.isnan(a[i]) else ("+inf" if a[i] > 0 else "-inf")

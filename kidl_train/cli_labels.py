@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from kidl_sumo.files import write_json_atomic
 from kidl_train.cli import UserError
 from kidl_train.prompt import STYLES, get_prompt
 
@@ -138,11 +139,11 @@ def cmd_votes(args: argparse.Namespace) -> int:
           f"{vs.n_hallucinations} of {vs.n_valid} samples ({100 * vs.hallucination_rate:.2f}%)")
     print(f"wrote {len(votes)} voted labels to {out} (label-set hash {lhash})")
     if args.stats_json:
-        Path(args.stats_json).write_text(json.dumps({
+        write_json_atomic(Path(args.stats_json), {
             "labels": str(args.labels), "teacher": a.get("teacher"),
             "prompt_hash": a.get("prompt_hash"), "parse": ps.to_dict(),
             "votes": vs.to_dict(), "resolution": args.resolution,
-            "label_set_hash": lhash}, indent=2) + "\n")
+            "label_set_hash": lhash}, indent=2)
     return 0
 
 

@@ -2,9 +2,9 @@
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
+from kidl_sumo.files import dumps_strict
 from .profiles import DEFAULT_PROFILE_MODELS, ProfileReportConfig, write_profile_report
 
 
@@ -25,7 +25,7 @@ def _profiles(args: argparse.Namespace) -> int:
     result = write_profile_report(ProfileReportConfig(models=models, out=args.out,
                                                       replay=not args.no_replay,
                                                       seed=args.seed))
-    print(json.dumps({k: v for k, v in result.items() if k != "ordering_exceptions"},
+    print(dumps_strict({k: v for k, v in result.items() if k != "ordering_exceptions"},
                      indent=2, default=float))
     n = len(result["ordering_exceptions"])
     print(f"ordering cautious > normal > aggressive: "

@@ -30,6 +30,7 @@ import pandas as pd
 import torch
 from tqdm import tqdm
 
+from kidl_sumo.files import write_json_atomic
 from kidl_sumo.idm import save_idm
 from kidl_sumo.model import CarFollowingModel, load_model, save_model
 
@@ -441,5 +442,5 @@ def write_outputs(res: EvalResult, cfg: EvalConfig, out_dir: str | Path) -> dict
            "`summary.json`, `splits/`, `models/`.", ""]
     paths["markdown"].write_text("\n".join(md))
     plot_table(res, datasets, paths["png"])
-    paths["summary"].write_text(json.dumps(_jsonable(res.summary), indent=1))
+    write_json_atomic(paths["summary"], _jsonable(res.summary), indent=1)
     return paths

@@ -26,6 +26,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Any, Iterator
 
+from kidl_sumo.files import dumps_strict
+
 log = logging.getLogger(__name__)
 
 RECORD_FIELDS = ("key", "model", "prompt_hash", "prompt_version", "style", "sid", "sample",
@@ -180,7 +182,7 @@ class CacheWriter:
         """Write one record as a line and make it durable before returning."""
         if self._fh is None:
             raise ValueError(f"{self.path}: cache writer is closed")
-        self._fh.write(json.dumps(record, ensure_ascii=False, separators=(",", ":")) + "\n")
+        self._fh.write(dumps_strict(record, ensure_ascii=False, separators=(",", ":")) + "\n")
         self._sync()
 
     def close(self) -> None:

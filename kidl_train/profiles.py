@@ -8,7 +8,6 @@ replay errors of each profile on each real dataset.
 """
 from __future__ import annotations
 
-import json
 import logging
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -17,6 +16,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from kidl_sumo.files import write_json_atomic
 from kidl_sumo.equilibrium import equilibria
 from kidl_sumo.model import CarFollowingModel, load_model
 
@@ -205,5 +205,5 @@ def write_profile_report(cfg: ProfileReportConfig) -> dict[str, Any]:
                 for p in PROFILE_ORDER) + f" | {best[best['dataset'] == data]['profile'].iloc[0]} |")
         result["best_fit"] = dict(zip(best["dataset"], best["profile"]))
     (cfg.out / "profiles.md").write_text("\n".join(lines) + "\n")
-    (cfg.out / "profiles.json").write_text(json.dumps(result, indent=2, default=float))
+    write_json_atomic(cfg.out / "profiles.json", result, indent=2, default=float)
     return result

@@ -11,7 +11,6 @@ uniform draw over the ranges), round to ``decimals``, drop rows whose leader spe
 """
 from __future__ import annotations
 
-import json
 import logging
 import math
 import tomllib
@@ -21,6 +20,8 @@ from typing import Any, Mapping
 
 import numpy as np
 import pandas as pd
+
+from kidl_sumo.files import write_json_atomic
 
 log = logging.getLogger(__name__)
 
@@ -147,8 +148,7 @@ def write_scenarios(df: pd.DataFrame, path: str | Path,
         raise ValueError(f"{path}: scenario file must end in .csv or .parquet")
     meta = cfg.to_dict() if cfg is not None else df.attrs.get("config")
     if meta is not None:
-        Path(str(path) + ".json").write_text(json.dumps({"config": meta, "n": len(df)},
-                                                        indent=2) + "\n")
+        write_json_atomic(Path(str(path) + ".json"), {"config": meta, "n": len(df)}, indent=2)
     return path
 
 

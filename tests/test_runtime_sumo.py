@@ -51,7 +51,7 @@ def test_idm_model_matches_sumo_builtin_idm(tmp_path, ring_edges, idm_model_path
 
 def test_vehicles_without_param_are_untouched(tmp_path, ring_edges):
     """A constant-accel model drives KIDL vehicles only; SUMO's vehicles follow IDM safely."""
-    model = write_constant_model(tmp_path / "const.pt", 0.3)
+    model = write_constant_model(tmp_path / "s" / "const.pt", 0.3)
     cfg = write_ring_scenario(tmp_path / "s", ring_edges, n=6, kidl_every=3,
                               model_ref=str(model), end=20.0, depart_speed="0")
     run_scenario(RunConfig(sumocfg=cfg, out=tmp_path / "o", plots=False))
@@ -87,7 +87,7 @@ def test_clamped_inputs_are_counted(tmp_path, ring_edges):
     """A model whose domain excludes v = 0 sees every standing vehicle clamped."""
     from kidl_sumo.model import Domain, save_model
     from conftest import ConstantAccel
-    path = save_model(ConstantAccel(0.5), tmp_path / "narrow.pt", name="narrow",
+    path = save_model(ConstantAccel(0.5), tmp_path / "s" / "narrow.pt", name="narrow",
                       domain=Domain(v=(1.0, 40.0)), dtype="float32")
     cfg = write_ring_scenario(tmp_path / "s", ring_edges, n=4, kidl_every=1,
                               model_ref=str(path), end=1.0)
@@ -98,7 +98,7 @@ def test_clamped_inputs_are_counted(tmp_path, ring_edges):
 
 def test_failsafe_sumo_safe_prevents_collisions_and_counts(tmp_path, ring_edges):
     """A model that always accelerates crashes alone; with sumo-safe SUMO steps in, counted."""
-    model = write_constant_model(tmp_path / "reckless.pt", 1.0)
+    model = write_constant_model(tmp_path / "s" / "reckless.pt", 1.0)
     cfg = write_ring_scenario(tmp_path / "s", ring_edges, n=22, kidl_every=2,
                               model_ref=str(model), end=40.0)
     alone = run_scenario(RunConfig(sumocfg=cfg, out=None, failsafe="none"))

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from kidl_sumo.files import write_json_atomic
 from kidl_sumo.model import load_model
 from kidl_train.fit import split_scenarios, vote
 from kidl_train.losses import wmape
@@ -109,7 +110,7 @@ def main() -> None:
     print(markdown(rows))
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(rows, indent=1))
+        write_json_atomic(args.json, rows, indent=1)
 
 
 if __name__ == "__main__":

@@ -23,7 +23,8 @@ and runs nothing (``kidl-sumo inspect``). :func:`load_model` checks, in this ord
 1. the file exists and is a TorchScript or ``torch.export`` archive;
 2. it carries ``kidl.json`` with every required key and the current contract version;
 3. the conventions written there are the contract's (input order, units, gap, dv sign);
-4. its code runs nothing at load (no TorchScript ``__setstate__``) and its graph uses only
+4. its code runs nothing at load (no TorchScript ``__setstate__``, no ``.pt2`` pickle of more
+   than tensors: see :func:`export_archive_risks`) and its graph uses only
    tensor operators of :data:`kidl_sumo.model_graph.ALLOWED_OPS` (no file, storage, process
    or Python ops), unless ``trust_model=True``;
 5. a probe batch spread over the model's domain gives a finite float output of shape ``[N]``.
@@ -457,6 +458,60 @@ def archive_format(names: list[str]) -> str | None:
     return None
 
 
+_PT2_CONFIG_RE = re.compile(r"^data/(weights|constants)/[^/]+_(weights|constants)_config\.json$")
+_PT2_PICKLE_DIRS = ("data/sample_inputs/", "data/weights/", "data/constants/")
+
+
+def _weights_only_loads(data: bytes) -> bool:
+    """Whether ``data`` unpickles with torch's restricted (tensors-only) unpickler."""
+    import io
+    import warnings
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            torch.load(io.BytesIO(data), weights_only=True, map_location="cpu")
+        return True
+    except Exception:  # noqa: BLE001 - any refusal means: not plain tensors
+        return False
+
+
+def export_archive_risks(zf: zipfile.ZipFile) -> list[str]:
+    """Members of a ``.pt2`` archive that ``torch.export.load`` would unpickle unrestricted.
+
+    torch loads pickled weights/constants with ``weights_only=False``, opaque constants with
+    ``pickle.loads``, and retries sample inputs unrestricted when the tensors-only load
+    fails: each such pickle must load tensors-only, and Python-object constants are refused.
+    Reads the archive only (runs no pickle)."""
+    rel = {n.split("/", 1)[1]: n for n in zf.namelist() if "/" in n}
+    risks: list[str] = []
+    checked: set[str] = set()
+    for r, full in rel.items():
+        if not _PT2_CONFIG_RE.match(r):
+            continue
+        try:
+            config = json.loads(zf.read(full)).get("config", {})
+        except (ValueError, AttributeError) as exc:
+            risks.append(f"{r} unreadable ({exc})")
+            continue
+        folder = r.rsplit("/", 1)[0] + "/"
+        for fqn, meta in (config.items() if isinstance(config, dict) else []):
+            name = str((meta or {}).get("path_name", "")) if isinstance(meta, dict) else ""
+            if name.startswith(("custom_obj_", "opaque_obj_")):
+                risks.append(f"constant {fqn} is a pickled object ({name})")
+            elif isinstance(meta, dict) and meta.get("use_pickle"):
+                member = rel.get(folder + name)
+                checked.add(folder + name)
+                if member is None or not _weights_only_loads(zf.read(member)):
+                    risks.append(f"{folder + name} is a pickle of more than tensors")
+    for r, full in rel.items():
+        if r in checked or not r.startswith(_PT2_PICKLE_DIRS):
+            continue
+        if r.startswith("data/sample_inputs/") or r.endswith(".pt"):  # sample/legacy pickles
+            if not _weights_only_loads(zf.read(full)):
+                risks.append(f"{r} is a pickle of more than tensors")
+    return risks
+
+
 def _read_archive(path: Path) -> tuple[str, dict[str, Any], list[str]]:
     """(format, raw kidl.json, TorchScript code sources) from the zip; nothing is run."""
     with _open_zip(path) as zf:
@@ -522,6 +577,14 @@ def _load_torchscript(path: Path, code: list[str], trust_model: bool) -> Any:
 
 
 def _load_export(path: Path, trust_model: bool) -> Any:
+    if not trust_model:
+        with _open_zip(path) as zf:
+            risks = export_archive_risks(zf)
+        if risks:
+            raise ModelContractError(path, "torch.export.load would unpickle Python objects: "
+                                           + "; ".join(risks[:3]) + "; a model file is code: "
+                                           "pass trust_model=True (--trust-model) only for a "
+                                           "file you trust")
     try:
         program = torch.export.load(str(path))
     except Exception as exc:  # noqa: BLE001 - deserialisation errors of many kinds

@@ -282,3 +282,39 @@ def test_save_refuses_pt2_of_a_scripted_module(tmp_path):
         save_model(torch.jit.script(ConstantAccel(0.1)), tmp_path / "c.pt2", name="c",
                    domain=Domain())
     assert not list(tmp_path.iterdir())
+
+
+class _OpenOnUnpickle:
+    """Unpickling this calls ``open(target, "w")``: creates the file."""
+
+    def __init__(self, target: str) -> None:
+        self.target = target
+
+    def __reduce__(self):
+        return (open, (self.target, "w"))
+
+
+def _replace_member(path: Path, endswith: str, data: bytes) -> None:
+    import zipfile
+    with zipfile.ZipFile(path) as zf:
+        items = [(i, zf.read(i)) for i in zf.infolist()]
+    with zipfile.ZipFile(path, "w") as zf:
+        for info, raw in items:
+            zf.writestr(info, data if info.filename.endswith(endswith) else raw)
+
+
+def test_pt2_with_a_code_pickle_is_refused_before_torch_loads_it(tmp_path):
+    import pickle
+    target = tmp_path / "unpickled.txt"
+    path = save_model(ConstantAccel(0.1), tmp_path / "c.pt2", name="c", domain=Domain(),
+                      dtype="float32")
+    _replace_member(path, "data/sample_inputs/model.pt", pickle.dumps(_OpenOnUnpickle(
+        str(target))))
+    assert read_card(path).name == "c"  # the card reads without unpickling anything
+    with pytest.raises(ModelContractError, match="sample_inputs/model.pt is a pickle"):
+        load_model(path)
+    assert not target.exists()
+    # the danger is real: torch.export.load falls back to an unrestricted unpickle
+    with pytest.raises(ModelContractError):
+        load_model(path, trust_model=True)
+    assert target.exists()

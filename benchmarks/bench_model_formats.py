@@ -7,6 +7,7 @@ and written as ``.pt2`` with the same card) and the IDM reference (``models/idm.
 
 * ``checked``: :meth:`CarFollowingModel.predict_rows` (shape, dtype, finite checks, a copy);
 * ``unchecked``: the same forward and numpy conversion without the checks (the old call);
+* ``check_output`` alone on a precomputed output (the checks' own cost);
 
 interleaved, median of ``--rounds`` rounds of ``--reps`` calls, and prints us per call, the
 .pt2/.pt ratio and the check overhead (us and % of the unchecked call).
@@ -26,7 +27,8 @@ import numpy as np
 import torch
 
 from kidl_sumo.idm import IDMModule, IDMParameters
-from kidl_sumo.model import CarFollowingModel, load_model, read_card, save_model
+from kidl_sumo.model import (CarFollowingModel, check_output, load_model, read_card,
+                             save_model)
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -85,6 +87,12 @@ def bench(name: str, pt: Path, pt2: Path, rows: int, reps: int, rounds: int) -> 
         over = t[f"{fmt} checked"] - t[f"{fmt} unchecked"]
         print(f"  check overhead .{fmt}:{'' if fmt == 'pt2' else ' '}     {over:+6.1f} us "
               f"({100 * over / t[f'{fmt} unchecked']:+.1f} %)")
+    # the checks alone, on a precomputed output (less noisy than the difference above)
+    with torch.inference_mode():
+        out = a.module(torch.from_numpy(x).to(getattr(torch, a.card.dtype)))
+    alone = time_us({"check": lambda x_: check_output("m", x_, out)}, x, reps, rounds)["check"]
+    print(f"  check_output alone:       {alone:6.1f} us "
+          f"({100 * alone / t['pt unchecked']:.1f} % of the unchecked .pt call)")
 
 
 def main() -> None:

@@ -17,7 +17,6 @@ number of test pairs with a collision (simulated gap <= 0) is summed over the te
 from __future__ import annotations
 
 import hashlib
-import json
 import logging
 import math
 import time

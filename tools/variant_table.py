@@ -10,7 +10,6 @@ writes it as JSON when ``--json`` is given.
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 import numpy as np

@@ -90,3 +90,31 @@ def test_clean_outputs_pass_and_are_copies(n):
     np.testing.assert_array_equal(a, x[:, 0])
     a[:] = -1.0
     assert (x[:, 0] > 0).all()  # the result never aliases the caller's rows
+
+
+JSON = st.recursive(st.none() | st.booleans() | st.integers(-10, 10)
+                    | st.floats(allow_nan=True, allow_infinity=True) | st.text(max_size=5),
+                    lambda kids: st.lists(kids, max_size=3)
+                    | st.dictionaries(st.text(max_size=4), kids, max_size=3), max_leaves=8)
+CARD_KEYS = ["contract_version", "name", "inputs", "units", "domain", "dtype", "parameters",
+             "training", "stability", "description", "style", "teacher"]
+
+
+@settings(max_examples=300, deadline=None)
+@given(changes=st.dictionaries(st.sampled_from(CARD_KEYS), JSON, max_size=4),
+       stability=st.dictionaries(st.sampled_from(["equilibria", "min_string_margin",
+                                                  "string_stable"]), JSON, max_size=3))
+def test_card_of_any_metadata_is_shown_or_refused(changes, stability):
+    """Whatever ``kidl.json`` holds, the card is summarised or refused with the contract's
+    error: never another exception (``kidl-sumo inspect`` never crashes)."""
+    from kidl_sumo.model import ModelContractError, _check_metadata, build_metadata
+    from pathlib import Path
+
+    md = build_metadata(name="f", domain=Domain(), stability=stability or None)
+    md.update(changes)
+    try:
+        card = _check_metadata(Path("f.pt"), md)
+    except ModelContractError:
+        return
+    lines = card.summary_lines()
+    assert lines[0].startswith("model:") and all(isinstance(ln, str) for ln in lines)

@@ -3,7 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+import signal
+import sys
+import threading
 from pathlib import Path
+from typing import Iterator
 
 from .errors import UserInputError
 
@@ -36,6 +41,23 @@ def register(sub: argparse._SubParsersAction) -> None:
     wi.set_defaults(func=_whatif)
 
 
+@contextlib.contextmanager
+def _sigterm_as_interrupt() -> Iterator[None]:
+    """SIGTERM stops the sweep like Ctrl-C (queued runs cancelled, results written)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt
+
+    old = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
+
+
 def _sweep(args: argparse.Namespace) -> int:
     from .sweep import load_sweep, ray_executor, run_sweep
     cfg = load_sweep(args.sweep)
@@ -46,9 +68,20 @@ def _sweep(args: argparse.Namespace) -> int:
     if args.address and args.executor != "ray":
         raise UserInputError(None, "--address needs --executor ray")
     executor = ray_executor(args.address) if args.executor == "ray" else None
-    outcome = run_sweep(cfg, jobs=args.jobs, executor=executor, progress=not args.no_progress)
-    print(f"sweep {cfg.name}: {outcome.total} runs: {outcome.completed} ran, "
-          f"{outcome.skipped} already finished, {outcome.failed} failed")
+    with _sigterm_as_interrupt():
+        outcome = run_sweep(cfg, jobs=args.jobs, executor=executor,
+                            progress=not args.no_progress)
+    if outcome.interrupted:
+        print(f"kidl-sumo sweep: interrupted: {outcome.completed} ran, {outcome.failed} "
+              f"failed, {outcome.not_started} not started (of {outcome.total}); the same "
+              "command resumes", file=sys.stderr)
+        return 130
+    if outcome.total and outcome.skipped == outcome.total:
+        print(f"sweep {cfg.name}: all {outcome.total} runs already finished in {outcome.out} "
+              "(nothing to run; --out NEW_FOLDER runs the grid again)")
+    else:
+        print(f"sweep {cfg.name}: {outcome.total} runs: {outcome.completed} ran, "
+              f"{outcome.skipped} already finished, {outcome.failed} failed")
     for f in outcome.failures:
         print(f"  failed {f['run_id']}: {f['error']}")
     print(f"results: {outcome.results}")

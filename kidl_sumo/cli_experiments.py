@@ -3,11 +3,15 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 from pathlib import Path
 
 from .errors import UserInputError
 from .scenario import default_model_path
-from .stringtest import STRING_TOLERANCE
+from .stringtest import DISTURBANCE_PHASE, DISTURBANCE_RATE, STRING_TOLERANCE
+
+MIN_PLATOON_SPEED = DISTURBANCE_RATE * DISTURBANCE_PHASE
+"""Slowest equilibrium speed the platoon test can use [m/s]: the leader brakes by this much."""
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -25,6 +29,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, default=None, help="default runs/platoon_<model>")
     p.add_argument("--keep-runs", action="store_true",
                    help="keep each v_e's SUMO files and summary beside its PNG")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_platoon)
 
     r = sub.add_parser("ring", help="Sugiyama ring: waves and stop-and-go from a small nudge")
@@ -35,13 +40,32 @@ def register(sub: argparse._SubParsersAction) -> None:
     r.add_argument("--perturbation", type=float, default=1.0,
                    help="first vehicle's initial offset [m]")
     r.add_argument("--out", type=Path, default=None)
+    r.add_argument("--no-progress", action="store_true", help="no progress bar")
     r.set_defaults(func=_ring)
+
+
+def _positive(name: str, value: float) -> None:
+    if not (math.isfinite(value) and value > 0):
+        raise UserInputError(None, f"{name} must be a positive number, got {value:g}")
+
+
+def _check_platoon(args: argparse.Namespace) -> None:
+    """Refuse what the test cannot run (one line, before anything is written)."""
+    if args.vehicles < 2:
+        raise UserInputError(None, "--vehicles must be at least 2")
+    _positive("--duration", args.duration)
+    if not (math.isfinite(args.tolerance) and args.tolerance >= 0):
+        raise UserInputError(None, f"--tolerance must be >= 0 [m/s], got {args.tolerance:g}")
+    bad = [v for v in args.speed if not (math.isfinite(v) and v > MIN_PLATOON_SPEED)]
+    if bad:
+        raise UserInputError(None, f"--speed {' '.join(f'{v:g}' for v in bad)}: equilibrium "
+                                   f"speeds must exceed {MIN_PLATOON_SPEED:g} m/s (the "
+                                   "leader's braking disturbance)")
 
 
 def _platoon(args: argparse.Namespace) -> int:
     from .experiments import PlatoonConfig, platoon_report, run_platoon
-    if args.vehicles < 2:
-        raise UserInputError(None, "--vehicles must be at least 2")
+    _check_platoon(args)
     models = args.model or [default_model_path()]
     out = args.out or Path("runs") / ("platoon" if len(models) > 1
                                       else f"platoon_{models[0].stem}")
@@ -51,7 +75,8 @@ def _platoon(args: argparse.Namespace) -> int:
         rows = run_platoon(PlatoonConfig(model=model, speeds=args.speed, out=folder,
                                          vehicles=args.vehicles, duration=args.duration,
                                          tolerance=args.tolerance,
-                                         keep_runs=args.keep_runs))
+                                         keep_runs=args.keep_runs,
+                                         progress=not args.no_progress))
         results[model.stem] = rows
         print(f"== {model}")
         print(f"{'v_e':>6} {'s_e':>8} {'verdict':>16} {'max growth':>11} {'margin':>9} agrees")
@@ -71,11 +96,17 @@ def _platoon(args: argparse.Namespace) -> int:
 
 def _ring(args: argparse.Namespace) -> int:
     from .experiments import RingConfig, run_ring
+    if args.vehicles < 2:
+        raise UserInputError(None, "--vehicles must be at least 2")
+    _positive("--duration", args.duration)
+    if not math.isfinite(args.perturbation):
+        raise UserInputError(None, f"--perturbation must be finite, got {args.perturbation}")
     model = args.model or default_model_path()
     out = args.out or Path("runs") / f"ring_{model.stem}"
     result = run_ring(RingConfig(model=model, out=out, vehicles=args.vehicles,
                                  length=args.length, duration=args.duration,
-                                 perturbation=args.perturbation))
+                                 perturbation=args.perturbation,
+                                 progress=not args.no_progress))
     print(json.dumps(result, indent=2))
     print(f"outputs: {out}/ring_result.json, {out}/speed_std.png, {out}/time_space.png")
     return 0

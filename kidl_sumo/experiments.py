@@ -80,6 +80,7 @@ class PlatoonConfig:
     seed: int = 42
     plots: bool = True
     keep_runs: bool = False  # keep each v_e's route, sumocfg, summary.json and norms.npz
+    progress: bool = False  # a tqdm bar over the speeds, on stderr
 
 
 def write_platoon_scenario(folder: Path, model_path: Path, v_e: float, s_e: float,
@@ -123,7 +124,13 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
     cfg.out.mkdir(parents=True, exist_ok=True)
     results: list[dict[str, Any]] = []
     eqs = equilibria(model, np.asarray(cfg.speeds, dtype=float))
-    for v_e, eq in zip(cfg.speeds, eqs):
+    items: Any = list(zip(cfg.speeds, eqs))
+    if cfg.progress:
+        from tqdm import tqdm
+        items = tqdm(items, unit="v_e", desc=f"platoon {model.name}")
+    for v_e, eq in items:
+        if cfg.progress:
+            items.set_postfix_str(f"v_e {v_e:g} m/s")
         row: dict[str, Any] = {"model": model.name, "v_e": v_e}
         margin, source = theoretical_margin(model, v_e)
         row.update({"s_e": eq.s, "margin": margin, "margin_source": source,
@@ -260,6 +267,7 @@ class RingConfig:
     warmup: float = 60.0  # [s] excluded from stop-and-go detection
     seed: int = 42
     extra: dict[str, Any] = field(default_factory=dict)
+    progress: bool = True  # the run's tqdm bar (simulated seconds), on stderr
 
 
 STOP_SPEED = 0.5
@@ -327,7 +335,8 @@ def run_ring(cfg: RingConfig) -> dict[str, Any]:
     v_start = float(speeds[ok].max()) if ok.any() else 0.0
     scen = write_ring_scenario(cfg.out, model_path, net, cfg.vehicles, cfg.perturbation,
                                v_start, cfg.duration)
-    summary = run_scenario(RunConfig(sumocfg=scen, out=cfg.out, seed=cfg.seed, progress=True))
+    summary = run_scenario(RunConfig(sumocfg=scen, out=cfg.out, seed=cfg.seed,
+                                     progress=cfg.progress))
     metrics, per_t = ring_metrics(pd.read_parquet(cfg.out / "fcd.parquet"), cfg.warmup)
     result = {"model": model.name, "vehicles": cfg.vehicles, "ring_length": total,
               "gap_at_rest_spacing": gap, "start_speed": v_start,

@@ -62,3 +62,30 @@ def test_ring_experiment_detects_stop_and_go_for_unstable_idm(tmp_path):
     res = run_ring(RingConfig(model=path, out=tmp_path / "ring", duration=200.0))
     assert res["wave"] and res["collisions"] == 0
     assert (tmp_path / "ring" / "speed_std.png").exists()
+
+
+# ---------------------------------------------------------------- CLI (issue 12) -----------
+
+@pytest.mark.parametrize("speeds", [["-3"], ["10", "-3"], ["nan"], ["1"]])
+def test_platoon_refuses_speeds_it_cannot_test(tmp_path, capsys, idm_model_path, speeds):
+    from kidl_sumo.cli import main
+    out = tmp_path / "out"
+    assert main(["platoon", "--model", str(idm_model_path), "--speed", *speeds,
+                 "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--speed" in err[0] and "must exceed 1.5 m/s" in err[0], err
+    assert not out.exists()
+
+
+@pytest.mark.sumo
+def test_platoon_shows_progress_and_ring_accepts_no_progress(tmp_path, capfd, idm_model_path):
+    from kidl_sumo.cli import main
+    assert main(["platoon", "--model", str(idm_model_path), "--speed", "8", "10",
+                 "--vehicles", "5", "--duration", "15", "--out", str(tmp_path / "p")]) == 0
+    err = capfd.readouterr().err
+    assert "platoon idm" in err and "2/2" in err  # the tqdm bar, on stderr
+    assert main(["ring", "--model", str(idm_model_path), "--vehicles", "10", "--duration", "3",
+                 "--no-progress", "--out", str(tmp_path / "r")]) == 0
+    captured = capfd.readouterr()
+    assert "sim s" not in captured.err and "%|" not in captured.err  # no bar
+    assert (tmp_path / "r" / "ring_result.json").is_file()

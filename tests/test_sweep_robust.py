@@ -232,3 +232,30 @@ def test_workers_die_with_the_sweep(tmp_path: Path) -> None:
             proc.kill()
         if worker is not None and _alive(worker):
             os.kill(worker, signal.SIGKILL)
+
+
+# ---------------------------------------------------------------- quiet runs ---------------
+
+@pytest.mark.sumo
+def test_sumo_warnings_go_to_the_run_log_not_over_the_progress_bar(
+        tmp_path: Path, capfd: pytest.CaptureFixture) -> None:
+    scn = tmp_path / "scn"
+    scn.mkdir()
+    loop = " ".join(f"ring_230_{k}" for k in range(8))
+    cars = "".join(f'<vehicle id="c{i}" type="k" route="loop" depart="0" departPos="{10 + i}" '
+                   'departSpeed="0" insertionChecks="none"/>' for i in range(3))
+    (scn / "c.rou.xml").write_text(  # overlapping cars: SUMO warns of collisions at once
+        '<routes><vType id="k" length="5" minGap="2" carFollowModel="IDM">'
+        '<param key="kidl.model" value="default"/></vType>'
+        f'<route id="loop" edges="{loop}" repeat="50"/>{cars}</routes>\n')
+    cfg = scn / "c.sumocfg"
+    cfg.write_text(f'<configuration><input><net-file value="{RING_NET}"/>'
+                   '<route-files value="c.rou.xml"/></input><time><end value="5"/></time>'
+                   '<processing><collision.action value="warn"/></processing></configuration>\n')
+    outcome = run_sweep(load_sweep(_sweep_toml(tmp_path, cfg, end=2.0)), progress=True)
+    assert outcome.completed == 1, outcome.failures
+    err = capfd.readouterr().err
+    assert "Warning" not in err and "collision" not in err, err[-500:]
+    assert "1/1" in err  # the progress bar itself is there
+    log = next((outcome.out / RUNS_DIR).iterdir()) / "run.log"
+    assert "collision" in log.read_text()

@@ -110,6 +110,22 @@ def write_platoon_scenario(folder: Path, model_path: Path, v_e: float, s_e: floa
     return _write_cfg(folder, "platoon", PLATOON_NET, duration)
 
 
+def read_run_fcd(run_dir: Path) -> pd.DataFrame:
+    """A run's FCD table (time, id, speed, ...): through the runner's reader when it has one
+    (``kidl_sumo.outputs.read_fcd``: SUMO's FCD parts in ``fcd/``), else ``fcd.parquet``."""
+    try:
+        from .outputs import read_fcd
+    except ImportError:
+        return pd.read_parquet(Path(run_dir) / "fcd.parquet")
+    return read_fcd(Path(run_dir))
+
+
+def drop_run_fcd(run_dir: Path) -> None:
+    """Delete a run's FCD (``fcd.parquet`` and/or the ``fcd/`` parts folder)."""
+    (Path(run_dir) / "fcd.parquet").unlink(missing_ok=True)
+    shutil.rmtree(Path(run_dir) / "fcd", ignore_errors=True)
+
+
 def platoon_speeds(fcd: pd.DataFrame, vehicles: int) -> tuple[np.ndarray, np.ndarray]:
     """(times [s], speeds [vehicles, times]) from an FCD table, row 0 = leader."""
     wide = fcd.pivot_table(index="id", columns="time", values="speed")
@@ -150,7 +166,7 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
         scen = write_platoon_scenario(work, model_path, v_e, eq.s, cfg.vehicles, cfg.duration)
         summary = run_scenario(RunConfig(sumocfg=scen, out=work, seed=cfg.seed, plots=False,
                                          scripted={"p000": leader_speed_profile(v_e)}))
-        t, speeds = platoon_speeds(pd.read_parquet(work / "fcd.parquet"), cfg.vehicles)
+        t, speeds = platoon_speeds(read_run_fcd(work), cfg.vehicles)
         verdict = string_verdict(speeds, v_e, cfg.tolerance)
         row.update({"stable": verdict.stable,
                     "verdict": "string stable" if verdict.stable else "string unstable",
@@ -168,7 +184,7 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
             folder.mkdir(parents=True, exist_ok=True)
             platoon_figure(t, speeds, verdict, v_e, model.name, folder / "platoon.png")
         if cfg.keep_runs:
-            (work / "fcd.parquet").unlink()  # the PNG and norms keep what matters
+            drop_run_fcd(work)  # the PNG and norms keep what matters
         else:
             shutil.rmtree(work, ignore_errors=True)
         results.append(row)
@@ -337,7 +353,7 @@ def run_ring(cfg: RingConfig) -> dict[str, Any]:
                                v_start, cfg.duration)
     summary = run_scenario(RunConfig(sumocfg=scen, out=cfg.out, seed=cfg.seed,
                                      progress=cfg.progress))
-    metrics, per_t = ring_metrics(pd.read_parquet(cfg.out / "fcd.parquet"), cfg.warmup)
+    metrics, per_t = ring_metrics(read_run_fcd(cfg.out), cfg.warmup)
     result = {"model": model.name, "vehicles": cfg.vehicles, "ring_length": total,
               "gap_at_rest_spacing": gap, "start_speed": v_start,
               "perturbation": cfg.perturbation, **metrics,

@@ -99,12 +99,22 @@ def _run_in(spec: RunSpec, tmp: Path, final: Path) -> None:
     summary["sweep"] = {**spec.params(), **measures(spec, tmp, float(summary["sim_seconds"])),
                         "executed_pid": os.getpid()}
     if not spec.keep_fcd:
-        fcd = tmp / "fcd.parquet"
-        if fcd.is_dir():
-            shutil.rmtree(fcd, ignore_errors=True)
-        else:
-            fcd.unlink(missing_ok=True)
+        _drop_per_step_tables(tmp)
     write_json_atomic(tmp / "summary.json", relocate_paths(summary, str(tmp), str(final)))
+
+
+PER_STEP_TABLES = ("fcd.parquet", "fcd", "kidl_steps")
+"""A run's per-step tables (FCD file or parts, the runtime's per-step rows): dropped from a
+sweep's run folders unless ``keep_fcd`` (the measures are in summary.json)."""
+
+
+def _drop_per_step_tables(run_dir: Path) -> None:
+    for name in PER_STEP_TABLES:
+        p = run_dir / name
+        if p.is_dir():
+            shutil.rmtree(p, ignore_errors=True)
+        else:
+            p.unlink(missing_ok=True)
 
 
 def _describe(exc: BaseException) -> str:

@@ -100,6 +100,10 @@ def _run_in(spec: RunSpec, tmp: Path, final: Path) -> None:
                         "executed_pid": os.getpid()}
     if not spec.keep_fcd:
         _drop_per_step_tables(tmp)
+        listing = summary.get("outputs")
+        if isinstance(listing, dict):  # list only what the run folder still holds
+            summary["outputs"] = {k: v for k, v in listing.items() if not (
+                isinstance(v, str) and v.startswith(str(tmp)) and not Path(v).exists())}
     write_json_atomic(tmp / "summary.json", relocate_paths(summary, str(tmp), str(final)))
 
 

@@ -257,6 +257,19 @@ def _args_fingerprint(values: list[str]) -> list[str]:
     return [f"{v}:{_file_sha(Path(v))}" for v in values if v and Path(v).is_file()]
 
 
+def _run_id(scn: Path, model: str, share: float | None,
+            vtype_shares: tuple[tuple[str, float], ...], scale: float, failsafe: str,
+            seed: int, digest: str) -> str:
+    """The readable run id:
+    ``<scenario>_<model>[_s<share>][_<vtype><share>]_x<scale>[_<failsafe>]_seed<seed>_<hash>``."""
+    mname = "scn" if model == SCENARIO_MODEL else Path(model).stem
+    share_s = "" if share is None else f"_s{_slug(share)}"
+    vt_s = "".join(f"_{_slug(k)}{_slug(v)}" for k, v in vtype_shares)
+    fs_s = "" if failsafe in ("none", SCENARIO_FAILSAFE) else f"_{_slug(failsafe)}"
+    return (f"{_slug(scn.stem)}_{_slug(mname)}{share_s}{vt_s}_x{_slug(scale)}{fs_s}"
+            f"_seed{seed}_{digest}")
+
+
 def expand(cfg: SweepConfig) -> list[RunSpec]:
     """The sweep's runs in grid order (scenario, model, KIDL share, vType shares, scale, seed,
     SUMO options).
@@ -303,16 +316,10 @@ def expand(cfg: SweepConfig) -> list[RunSpec]:
         file_args = args_fp + _args_fingerprint([v for _, v in sumo_options])
         if file_args:
             key_items.append(file_args)
-        key = json.dumps(key_items)
-        h = hashlib.sha256(key.encode()).hexdigest()[:8]
-        mname = "scn" if model == SCENARIO_MODEL else Path(model).stem
-        share_s = "" if share is None else f"_s{_slug(share)}"
-        vt_s = "".join(f"_{_slug(k)}{_slug(v)}" for k, v in vtype_shares)
-        fs_s = "" if failsafe in ("none", SCENARIO_FAILSAFE) else f"_{_slug(failsafe)}"
-        run_id = (f"{_slug(scn.stem)}_{_slug(mname)}{share_s}{vt_s}_x{_slug(scale)}{fs_s}"
-                  f"_seed{seed}_{h}")
+        h = hashlib.sha256(json.dumps(key_items).encode()).hexdigest()[:8]
         specs.append(RunSpec(
-            run_id=run_id, index=i, scenario=str(scn), model=model, kidl_share=share,
+            run_id=_run_id(scn, model, share, vtype_shares, scale, failsafe, seed, h), index=i,
+            scenario=str(scn), model=model, kidl_share=share,
             scale=scale, seed=seed, sumo_options=sumo_options, vtype_shares=vtype_shares,
             end=cfg.end,
             failsafe=failsafe, sumo_args=tuple(cfg.sumo_args), keep_fcd=cfg.keep_fcd,

@@ -1,4 +1,4 @@
-"""``run_sweep``: expand the grid, lock the folder, execute the unfinished runs, write the table."""
+"""``run_sweep``: expand the grid, lock the folder, run what is unfinished, write the table."""
 from __future__ import annotations
 
 import logging

@@ -228,7 +228,8 @@ def write_results(out: Path, specs: list[RunSpec] | None = None) -> Path:
     rows = collect_rows(out, specs)
     df = pd.DataFrame(rows)
     for c in df.columns:  # mixed-type object columns (e.g. all-None) -> string for Parquet
-        if df[c].dtype == object and not df[c].map(lambda v: v is None or isinstance(v, str)).all():
+        if df[c].dtype == object and not df[c].map(
+                lambda v: v is None or isinstance(v, str)).all():
             df[c] = df[c].astype(str)
     path = out / RESULTS_FILE
     tmp = out / f".{RESULTS_FILE}.{uuid.uuid4().hex[:8]}.tmp"

@@ -171,8 +171,11 @@ def test_killed_worker_fails_only_its_own_run(tmp_path: Path) -> None:
 # ---------------------------------------------------------------- stopping -----------------
 
 @pytest.mark.sumo
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+@pytest.mark.parametrize("sig,group", [(signal.SIGINT, False), (signal.SIGTERM, False),
+                                       (signal.SIGINT, True)], ids=["sigint", "sigterm",
+                                                                     "ctrl-c-to-group"])
 def test_interrupt_stops_the_sweep_within_seconds(tmp_path: Path, sig: signal.Signals,
+                                                  group: bool,
                                                   capsys: pytest.CaptureFixture) -> None:
     toml = _sweep_toml(tmp_path, RING_DIR / "ring_mixed.sumocfg",
                        seeds="[1, 2, 3, 4, 5, 6, 7, 8]", end=20.0)
@@ -187,14 +190,18 @@ def test_interrupt_stops_the_sweep_within_seconds(tmp_path: Path, sig: signal.Si
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and "another sweep" in err[0] and str(proc.pid) in err[0], err
         t0 = time.monotonic()
-        os.kill(proc.pid, sig)  # the sweep process alone, as `kill` or Ctrl-C to it does
+        if group:  # what Ctrl-C at a terminal does: every process of the group
+            os.killpg(proc.pid, sig)
+        else:  # the sweep process alone, as `kill` does
+            os.kill(proc.pid, sig)
         stdout, stderr = proc.communicate(timeout=60)
         stopped = time.monotonic() - t0
     finally:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)
     assert proc.returncode == 130, stderr
-    assert "interrupted" in stderr and "not started" in stderr
+    lines = stderr.strip().splitlines()
+    assert len(lines) == 1 and "interrupted" in lines[0] and "not started" in lines[0], lines
     assert stopped < 10.0, f"took {stopped:.1f} s to stop"
     assert len(list((out / RUNS_DIR).glob("*"))) < 8  # queued runs were not run
     assert not _alive(worker)

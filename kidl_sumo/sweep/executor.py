@@ -240,6 +240,31 @@ def _collect(w: _Worker) -> Result | None:
     return _worker_died(w)
 
 
+@contextlib.contextmanager
+def _sigint_ignored() -> Iterator[None]:
+    """Ignore SIGINT for the duration (main thread only): a process started meanwhile inherits
+    it, so a Ctrl-C at the terminal (sent to every process of the group) reaches the sweep
+    alone, even while a worker is still importing."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
+def _start_worker(ctx: Any, spec: RunSpec) -> _Worker:
+    recv, send = ctx.Pipe(duplex=False)
+    p = ctx.Process(target=_worker_main, args=(spec, send, os.getpid()),
+                    name=f"kidl-sweep-{spec.index}")
+    with _sigint_ignored():
+        p.start()
+    send.close()
+    return _Worker(spec, p, recv)
+
+
 def local_executor(specs: list[RunSpec], jobs: int, on_done: Callable[[Result], None]) -> None:
     """Run each spec in a fresh 'spawn' process, ``jobs`` at a time (see the module doc)."""
     ctx = multiprocessing.get_context("spawn")
@@ -248,13 +273,7 @@ def local_executor(specs: list[RunSpec], jobs: int, on_done: Callable[[Result], 
     try:
         while queue or running:
             while queue and len(running) < max(1, jobs):
-                spec = queue.popleft()
-                recv, send = ctx.Pipe(duplex=False)
-                p = ctx.Process(target=_worker_main, args=(spec, send, os.getpid()),
-                                name=f"kidl-sweep-{spec.index}")
-                p.start()
-                send.close()
-                running.append(_Worker(spec, p, recv))
+                running.append(_start_worker(ctx, queue.popleft()))
             mpc.wait([w.conn for w in running] + [w.process.sentinel for w in running],
                      timeout=WAIT_POLL)
             for w in list(running):

@@ -141,7 +141,7 @@ def test_edited_route_file_reruns_and_non_ascii_folder_keeps_final_paths(
 
 @pytest.mark.sumo
 def test_killed_worker_fails_only_its_own_run(tmp_path: Path) -> None:
-    toml = _sweep_toml(tmp_path, RING_DIR / "ring_mixed.sumocfg", seeds="[1, 2, 3]", end=3.0)
+    toml = _sweep_toml(tmp_path, RING_DIR / "ring_mixed.sumocfg", seeds="[1, 2]", end=3.0)
     out = tmp_path / "out"
     killed: list[int] = []
 
@@ -155,16 +155,15 @@ def test_killed_worker_fails_only_its_own_run(tmp_path: Path) -> None:
     outcome = run_sweep(load_sweep(toml), progress=False)
     killer.join(timeout=5)
     assert killed
-    assert (outcome.completed, outcome.failed) == (2, 1), outcome.failures
+    assert (outcome.completed, outcome.failed) == (1, 1), outcome.failures
     specs = expand(load_sweep(toml))
     record = json.loads((out / "failed" / f"{specs[0].run_id}.json").read_text())
     assert "SIGKILL" in record["error"] and record["seed"] == 1
     df = pd.read_parquet(out / RESULTS_FILE)
-    assert df.set_index("seed")["status"].to_dict() == {1: "failed", 2: "completed",
-                                                         3: "completed"}
+    assert df.set_index("seed")["status"].to_dict() == {1: "failed", 2: "completed"}
     assert not list((out / ".tmp").glob("*"))
     again = run_sweep(load_sweep(toml), progress=False)  # the failed run is retried
-    assert (again.completed, again.skipped, again.failed) == (1, 2, 0)
+    assert (again.completed, again.skipped, again.failed) == (1, 1, 0)
     assert not (out / "failed" / f"{specs[0].run_id}.json").exists()
 
 

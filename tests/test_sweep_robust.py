@@ -159,6 +159,7 @@ def test_killed_worker_fails_only_its_own_run(tmp_path: Path) -> None:
     specs = expand(load_sweep(toml))
     record = json.loads((out / "failed" / f"{specs[0].run_id}.json").read_text())
     assert "SIGKILL" in record["error"] and record["seed"] == 1
+    assert Path(record["log"]).is_file()  # what the run printed before it died
     df = pd.read_parquet(out / RESULTS_FILE)
     assert df.set_index("seed")["status"].to_dict() == {1: "failed", 2: "completed"}
     assert not list((out / ".tmp").glob("*"))

@@ -99,11 +99,14 @@ def _env() -> dict[str, str]:
 
 def test_run_id_follows_every_input_file(tmp_path: Path) -> None:
     cfg = _ring_copy(tmp_path / "scn", additional=True)
+    rou = tmp_path / "scn" / "ring.rou.xml"  # the KIDL vType names a model beside it
+    rou.write_text(rou.read_text().replace('value="default"', 'value="m.pt"'))
+    (tmp_path / "scn" / "m.pt").write_text("model one")
     toml = _sweep_toml(tmp_path, cfg)
     first = expand(load_sweep(toml))[0].run_id
     assert expand(load_sweep(toml))[0].run_id == first  # stable while nothing changes
     seen = {first}
-    for name in ("ring.rou.xml", "ring.net.xml", "extra.add.xml", "ring.sumocfg"):
+    for name in ("ring.rou.xml", "ring.net.xml", "extra.add.xml", "ring.sumocfg", "m.pt"):
         f = tmp_path / "scn" / name
         f.write_text(f.read_text() + "\n<!-- edited -->\n")
         rid = expand(load_sweep(toml))[0].run_id

@@ -209,15 +209,23 @@ def scenario_inputs(scenario: Path) -> list[tuple[str, Path]]:
     return files
 
 
-def _model_refs(files: list[tuple[str, Path]]) -> set[str]:
-    """``kidl.model`` values in the route and additional files."""
-    refs: set[str] = set()
+def _model_refs(files: list[tuple[str, Path]]) -> set[tuple[str, Path]]:
+    """(``kidl.model`` value, folder of the file naming it) in the route and additional
+    files."""
+    refs: set[tuple[str, Path]] = set()
     for tag, f in files:
         if tag in ("route-files", "additional-files") and f.is_file():
             for prm in etree.parse(str(f)).getroot().iter("param"):
                 if prm.get("key") == KIDL_MODEL_PARAM:
-                    refs.add(prm.get("value", "").strip())
+                    refs.add((prm.get("value", "").strip(), f.parent))
     return refs
+
+
+def _model_file(ref: str, file_dir: Path, scenario_dir: Path) -> Path:
+    """The model a ``kidl.model`` ref names, found as the per-run copy finds it: beside the
+    file naming it, else as the runtime resolves it from the scenario's folder."""
+    beside = file_dir / ref
+    return beside if ref and beside.is_file() else resolve_model_ref(ref, scenario_dir, ref)
 
 
 def input_fingerprint(scenario: Path, model: str) -> list[str]:
@@ -240,9 +248,9 @@ def input_fingerprint(scenario: Path, model: str) -> list[str]:
         out.append(f"{tag}:{f.name}:{_file_sha(f)}" if f.is_file() else f"missing:{f}")
     if model != SCENARIO_MODEL:
         return out + [f"model:{_file_sha(Path(model))}"]
-    for ref in sorted(refs):
+    for ref, file_dir in sorted(refs):
         try:
-            out.append(f"{ref}:{_file_sha(resolve_model_ref(ref, scenario.parent, ref))}")
+            out.append(f"{ref}:{_file_sha(_model_file(ref, file_dir, scenario.parent))}")
         except UserInputError:
             out.append(f"missing:{ref}")
     return out

@@ -212,6 +212,16 @@ def test_interrupt_stops_the_sweep_within_seconds(tmp_path: Path, sig: signal.Si
     assert len(pd.read_parquet(out / RESULTS_FILE)) < 8  # the table holds what finished
 
 
+@pytest.mark.parametrize("where", ["a_file", "a_file/sub"])
+def test_unusable_sweep_folder_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture,
+                                           where: str) -> None:
+    (tmp_path / "a_file").write_text("not a folder")
+    toml = _sweep_toml(tmp_path, RING_DIR / "ring_mixed.sumocfg")
+    assert main(["sweep", str(toml), "--out", str(tmp_path / where), "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "sweep folder" in err[0], err
+
+
 def test_stale_lock_is_taken_over(tmp_path: Path) -> None:
     from kidl_sumo.sweep import LOCK_FILE, sweep_lock
     dead = subprocess.Popen([sys.executable, "-c", "pass"])

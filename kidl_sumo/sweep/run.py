@@ -9,7 +9,8 @@ from typing import Any
 from ..files import write_json_atomic
 from .executor import Executor, Result, local_executor
 from .grid import SweepConfig, expand
-from .store import RUNS_DIR, clean_stale_attempts, is_complete, sweep_lock, write_results
+from .store import (RUNS_DIR, clean_stale_attempts, is_complete, prepare_sweep_folder,
+                    sweep_lock, write_results)
 
 log = logging.getLogger(__name__)
 
@@ -40,8 +41,7 @@ def run_sweep(cfg: SweepConfig, jobs: int | None = None, executor: Executor | No
     says ``interrupted``. ``progress``: a tqdm bar on stderr.
     """
     specs = expand(cfg)
-    out = Path(cfg.out).resolve()
-    out.mkdir(parents=True, exist_ok=True)
+    out = prepare_sweep_folder(Path(cfg.out))
     with sweep_lock(out):
         clean_stale_attempts(out)
         write_json_atomic(out / "sweep.json", {

@@ -140,6 +140,23 @@ def clean_stale_attempts(out: Path) -> None:
 
 # ---------------------------------------------------------------- the lock ------------------
 
+def prepare_sweep_folder(out: Path) -> Path:
+    """Create the sweep folder (parents too) and return its absolute path; a folder that
+    cannot be made or written is :class:`UserInputError` (one line), before any run starts."""
+    out = Path(out).resolve()
+    if out.exists() and not out.is_dir():
+        raise UserInputError(out, "sweep folder (--out / [sweep] out) exists and is not a folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / f".kidl-probe-{uuid.uuid4().hex[:8]}"
+        probe.write_bytes(b"probe")
+        probe.unlink()
+    except OSError as exc:
+        raise UserInputError(out, f"cannot use the sweep folder: {exc.strerror or exc}") from None
+    return out
+
+
+
 @contextlib.contextmanager
 def sweep_lock(out: Path) -> Iterator[Path]:
     """Hold ``OUT/sweep.lock`` for the duration; refuse (:class:`UserInputError`) when another

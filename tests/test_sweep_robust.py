@@ -277,5 +277,5 @@ def test_sumo_warnings_go_to_the_run_log_not_over_the_progress_bar(
     err = capfd.readouterr().err
     assert "Warning" not in err and "collision" not in err, err[-500:]
     assert "1/1" in err  # the progress bar itself is there
-    log = next((outcome.out / RUNS_DIR).iterdir()) / "run.log"
-    assert "collision" in log.read_text()
+    run_dir = next((outcome.out / RUNS_DIR).iterdir())  # SUMO's messages: its sumo.log
+    assert "collision" in "".join(f.read_text() for f in run_dir.glob("*.log"))  # or run.log

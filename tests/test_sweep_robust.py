@@ -279,3 +279,70 @@ def test_sumo_warnings_go_to_the_run_log_not_over_the_progress_bar(
     assert "1/1" in err  # the progress bar itself is there
     run_dir = next((outcome.out / RUNS_DIR).iterdir())  # SUMO's messages: its sumo.log
     assert "collision" in "".join(f.read_text() for f in run_dir.glob("*.log"))  # or run.log
+
+
+# ---------------------------------------------------------------- Ray glue -----------------
+
+class _FakeRayError(Exception):
+    pass
+
+
+class _FakeRay:
+    """Just enough of Ray's API for the executor's bookkeeping (the real Ray is tested in
+    test_sweep.py when installed): tasks 'run' when fetched; seed 2 crashes its worker."""
+
+    def __init__(self) -> None:
+        import types
+        self.exceptions = types.SimpleNamespace(RayError=_FakeRayError)
+        self.up = False
+        self.init_kwargs: dict = {}
+        self.options: dict = {}
+        self.cancelled: list = []
+
+    def is_initialized(self) -> bool:
+        return self.up
+
+    def init(self, **kwargs) -> None:
+        self.up, self.init_kwargs = True, kwargs
+
+    def shutdown(self) -> None:
+        self.up = False
+
+    def remote(self, **options):
+        self.options = options
+        return lambda fn: type("Task", (), {"remote": staticmethod(lambda spec: spec)})()
+
+    def wait(self, refs, num_returns=1, timeout=None):
+        return refs[:num_returns], refs[num_returns:]
+
+    def get(self, spec):
+        if spec.seed == 2:
+            raise _FakeRayError("The worker died unexpectedly (SIGSEGV)")
+        return {"run_id": spec.run_id, "status": "completed", "error": None}
+
+    def cancel(self, ref, force=False) -> None:
+        self.cancelled.append((ref, force))
+
+
+def test_ray_executor_records_a_crashed_task_and_cancels_on_interrupt(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from kidl_sumo.sweep import ray_executor
+    fake = _FakeRay()
+    monkeypatch.setitem(sys.modules, "ray", fake)
+    specs = expand(load_sweep(_sweep_toml(tmp_path, RING_DIR / "ring_mixed.sumocfg",
+                                          seeds="[1, 2, 3]")))
+    results: list[dict] = []
+    ray_executor(None)(specs, 2, results.append)
+    assert [r["status"] for r in results] == ["completed", "failed", "completed"]
+    assert fake.options["max_calls"] == 1 and fake.options["max_retries"] == 0
+    assert fake.init_kwargs["_node_ip_address"] == "127.0.0.1" and not fake.up
+    record = json.loads((tmp_path / "out" / "failed" / f"{specs[1].run_id}.json").read_text())
+    assert "SIGSEGV" in record["error"]
+
+    def interrupt(result: dict) -> None:
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        ray_executor(None)(specs, 2, interrupt)
+    assert [(ref.seed, force) for ref, force in fake.cancelled] == [(2, True), (3, True)]
+    assert not fake.up

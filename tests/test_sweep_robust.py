@@ -171,6 +171,23 @@ def test_killed_worker_fails_only_its_own_run(tmp_path: Path) -> None:
     assert not (out / "failed" / f"{specs[0].run_id}.json").exists()
 
 
+@pytest.mark.sumo
+def test_failed_run_is_recorded_with_its_cause_and_no_traceback(
+        tmp_path: Path, capfd: pytest.CaptureFixture) -> None:
+    cfg = _ring_copy(tmp_path / "scn")
+    rou = tmp_path / "scn" / "ring.rou.xml"
+    rou.write_text(rou.read_text().replace('value="default"', 'value="no_such_model.pt"'))
+    toml = _sweep_toml(tmp_path, cfg)
+    assert main(["sweep", str(toml), "--no-progress"]) == 1
+    captured = capfd.readouterr()
+    assert "Traceback" not in captured.err + captured.out
+    assert "failed" in captured.out and "no_such_model.pt" in captured.out
+    (record_file,) = (tmp_path / "out" / "failed").glob("*.json")
+    record = json.loads(record_file.read_text())
+    assert "no_such_model.pt" in record["error"] and "missing model" in record["error"]
+    assert "Traceback" in Path(record["log"]).read_text()  # the details stay in the log
+
+
 # ---------------------------------------------------------------- stopping -----------------
 
 @pytest.mark.sumo

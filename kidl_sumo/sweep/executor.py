@@ -152,7 +152,7 @@ def execute_run(spec: RunSpec, capture_output: bool = False) -> Result:
         shutil.rmtree(tmp, ignore_errors=True)
         return _result(spec, "cancelled", "interrupted")
     if error is not None:
-        record_failure(out, spec, error, tmp / RUN_LOG)
+        record_failure(out, spec, error, tmp)
         shutil.rmtree(tmp, ignore_errors=True)
         return _result(spec, "failed", error)
     publish(tmp, final, spec.run_id)
@@ -216,7 +216,7 @@ def _worker_died(w: _Worker) -> Result:
     out = Path(w.spec.sweep_out)
     cause = _death_cause(w.process.exitcode)
     attempts = attempts_of(out, w.spec.run_id, w.process.pid)
-    record_failure(out, w.spec, cause, attempts[0] / RUN_LOG if attempts else None)
+    record_failure(out, w.spec, cause, attempts[0] if attempts else None)
     for d in attempts:
         shutil.rmtree(d, ignore_errors=True)
     return _result(w.spec, "failed", cause)

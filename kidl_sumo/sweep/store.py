@@ -94,22 +94,26 @@ def relocate_paths(obj: Any, old: str, new: str) -> Any:
     return obj
 
 
-def record_failure(out: Path, spec: RunSpec, error: str, log: Path | None = None) -> None:
-    """Write ``failed/RUN_ID.json`` (the run's parameters and the cause) and, when the run's
-    log exists, ``failed/RUN_ID.log``."""
+def record_failure(out: Path, spec: RunSpec, error: str, attempt: Path | None = None) -> None:
+    """Write ``failed/RUN_ID.json`` (the run's parameters and the cause) and keep the logs of
+    its attempt folder: ``run.log`` as ``failed/RUN_ID.log``, ``sumo.log`` as
+    ``failed/RUN_ID.sumo.log``."""
     folder = out / FAILED_DIR
     folder.mkdir(parents=True, exist_ok=True)
-    record = {**spec.params(), "status": "failed", "error": error}
-    if log is not None and log.is_file():
-        shutil.copyfile(log, folder / f"{spec.run_id}.log")
-        record["log"] = str(folder / f"{spec.run_id}.log")
+    record: dict[str, Any] = {**spec.params(), "status": "failed", "error": error}
+    logs = sorted(attempt.glob("*.log")) if attempt is not None and attempt.is_dir() else []
+    for f in logs:
+        name = f"{spec.run_id}.log" if f.name == RUN_LOG else f"{spec.run_id}.{f.name}"
+        shutil.copyfile(f, folder / name)
+        record["log" if f.name == RUN_LOG else f"log.{f.stem}"] = str(folder / name)
     write_json_atomic(folder / f"{spec.run_id}.json", record)
 
 
 def clear_failure(out: Path, run_id: str) -> None:
     """Forget an earlier failure of a run that has now finished."""
     (out / FAILED_DIR / f"{run_id}.json").unlink(missing_ok=True)
-    (out / FAILED_DIR / f"{run_id}.log").unlink(missing_ok=True)
+    for f in (out / FAILED_DIR).glob(f"{run_id}.*log"):
+        f.unlink(missing_ok=True)
 
 
 def pid_alive(pid: int) -> bool:

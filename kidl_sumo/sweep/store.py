@@ -7,7 +7,7 @@ Layout of a sweep folder ``OUT``::
     OUT/runs/RUN_ID/          a finished run (summary.json with a "sweep" block, scenario/,
                               tripinfo.xml, edgedata.xml, run.log, fcd.parquet when kept)
     OUT/failed/RUN_ID.json    the last failure of a run that has not succeeded yet (cause in
-                              "error"), RUN_ID.log beside it: the run's output
+                              "error"); RUN_ID.log, RUN_ID.sumo.log: its attempt's logs
     OUT/.tmp/RUN_ID-PID-XXXX/ an attempt in flight (PID: the process running it)
     OUT/results.parquet       one row per run (written atomically at the end of the sweep)
 """

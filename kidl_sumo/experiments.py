@@ -21,6 +21,7 @@ from .files import write_json_atomic
 from .plots import agg_pyplot
 from .errors import UserInputError
 from .model import CarFollowingModel, load_model
+from .outputs import read_fcd
 from .runner import RunConfig, run_scenario
 from .stringtest import STRING_TOLERANCE, leader_speed_profile, string_verdict
 
@@ -80,6 +81,7 @@ class PlatoonConfig:
     seed: int = 42
     plots: bool = True
     keep_runs: bool = False  # keep each v_e's route, sumocfg, summary.json and norms.npz
+    progress: bool = False  # a tqdm bar over the speeds, on stderr
 
 
 def write_platoon_scenario(folder: Path, model_path: Path, v_e: float, s_e: float,
@@ -123,7 +125,13 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
     cfg.out.mkdir(parents=True, exist_ok=True)
     results: list[dict[str, Any]] = []
     eqs = equilibria(model, np.asarray(cfg.speeds, dtype=float))
-    for v_e, eq in zip(cfg.speeds, eqs):
+    items: Any = list(zip(cfg.speeds, eqs))
+    if cfg.progress:
+        from tqdm import tqdm
+        items = tqdm(items, unit="v_e", desc=f"platoon {model.name}")
+    for v_e, eq in items:
+        if cfg.progress:
+            items.set_postfix_str(f"v_e {v_e:g} m/s")
         row: dict[str, Any] = {"model": model.name, "v_e": v_e}
         margin, source = theoretical_margin(model, v_e)
         row.update({"s_e": eq.s, "margin": margin, "margin_source": source,
@@ -145,7 +153,7 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
         summary = run_scenario(RunConfig(sumocfg=scen, out=work, seed=cfg.seed, plots=False,
                                          model=model_path,
                                          scripted={"p000": leader_speed_profile(v_e)}))
-        t, speeds = platoon_speeds(pd.read_parquet(work / "fcd.parquet"), cfg.vehicles)
+        t, speeds = platoon_speeds(read_fcd(work), cfg.vehicles)
         verdict = string_verdict(speeds, v_e, cfg.tolerance)
         row.update({"stable": verdict.stable,
                     "verdict": "string stable" if verdict.stable else "string unstable",
@@ -163,7 +171,7 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
             folder.mkdir(parents=True, exist_ok=True)
             platoon_figure(t, speeds, verdict, v_e, model.name, folder / "platoon.png")
         if cfg.keep_runs:
-            (work / "fcd.parquet").unlink()  # the PNG and norms keep what matters
+            shutil.rmtree(work / "fcd", ignore_errors=True)  # the PNG and norms keep it
         else:
             shutil.rmtree(work, ignore_errors=True)
         results.append(row)
@@ -262,6 +270,7 @@ class RingConfig:
     warmup: float = 60.0  # [s] excluded from stop-and-go detection
     seed: int = 42
     extra: dict[str, Any] = field(default_factory=dict)
+    progress: bool = True  # the run's tqdm bar (simulated seconds), on stderr
 
 
 STOP_SPEED = 0.5
@@ -329,9 +338,9 @@ def run_ring(cfg: RingConfig) -> dict[str, Any]:
     v_start = float(speeds[ok].max()) if ok.any() else 0.0
     scen = write_ring_scenario(cfg.out, model_path, net, cfg.vehicles, cfg.perturbation,
                                v_start, cfg.duration)
-    summary = run_scenario(RunConfig(sumocfg=scen, out=cfg.out, seed=cfg.seed, progress=True,
-                                     model=model_path))
-    metrics, per_t = ring_metrics(pd.read_parquet(cfg.out / "fcd.parquet"), cfg.warmup)
+    summary = run_scenario(RunConfig(sumocfg=scen, out=cfg.out, seed=cfg.seed,
+                                     progress=cfg.progress, model=model_path))
+    metrics, per_t = ring_metrics(read_fcd(cfg.out), cfg.warmup)
     result = {"model": model.name, "vehicles": cfg.vehicles, "ring_length": total,
               "gap_at_rest_spacing": gap, "start_speed": v_start,
               "perturbation": cfg.perturbation, **metrics,

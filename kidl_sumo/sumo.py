@@ -191,6 +191,7 @@ class SumoAdapter:
         self._get_allowed = pick("getAllowedSpeed")
         self._type_cache: dict[str, TypeBounds] = {}
         self._lane_length: dict[str, float] = {}
+        self._lane_speed: dict[str, float] = {}
 
     # -- time ----------------------------------------------------------------------------------
     @property
@@ -361,16 +362,52 @@ class SumoAdapter:
         return tuple(links[0]) if links else None
 
     def junction_lanes(self) -> frozenset[str]:
-        """Lanes (internal ones included) with a link where a vehicle may have to stop: a
-        signal, a minor/stop/allway/equal/zipper link (see :data:`NON_PRIORITY_STATES`)."""
+        """Lanes (internal ones included) that end at a link where a vehicle may have to stop
+        or slow down: a signal, a minor/stop/allway/equal/zipper link (see
+        :data:`NON_PRIORITY_STATES`), or a link into a slower internal lane (a turn)."""
         lane_api = self.conn.lane
         out = set()
         for ln in lane_api.getIDList():
+            own = lane_api.getMaxSpeed(ln)
             for link in lane_api.getLinks(ln):
-                if link[5] in NON_PRIORITY_STATES or not link[1]:
+                via = link[4]
+                if (link[5] in NON_PRIORITY_STATES or not link[1]
+                        or (via and self.lane_speed(via) < own - 1e-9)):
                     out.add(ln)
                     break
         return frozenset(out)
+
+    def lanes_of_edges_with(self, lanes: frozenset[str]) -> frozenset[str]:
+        """Every lane of the (non-internal) edges that hold one of ``lanes``."""
+        lane_api, edge_api = self.conn.lane, self.conn.edge
+        edges = {lane_api.getEdgeID(ln) for ln in lanes if not ln.startswith(":")}
+        return frozenset(f"{e}_{k}" for e in edges for k in range(edge_api.getLaneNumber(e)))
+
+    def merge_target_lanes(self) -> frozenset[str]:
+        """Lanes entered from two or more incoming lanes (merges, zipper merges, the exits of
+        a junction): vehicles from different lanes meet there, cut in where SUMO's junction
+        model lets them."""
+        lane_api = self.conn.lane
+        sources: dict[str, set[str]] = {}
+        for ln in lane_api.getIDList():
+            if ln.startswith(":"):
+                continue
+            for link in lane_api.getLinks(ln):
+                sources.setdefault(link[0], set()).add(ln)
+        return frozenset(ln for ln, src in sources.items() if len(src) > 1)
+
+    def zipper_lanes(self) -> frozenset[str]:
+        """Lanes ending at a zipper link (SUMO's zipper merging decides who goes first)."""
+        lane_api = self.conn.lane
+        return frozenset(ln for ln in lane_api.getIDList()
+                         if any(link[5] == "Z" for link in lane_api.getLinks(ln)))
+
+    def lane_speed(self, lane: str) -> float:
+        """A lane's speed limit [m/s] (read once; see :meth:`lane_limit_for` for live)."""
+        v = self._lane_speed.get(lane)
+        if v is None:
+            v = self._lane_speed[lane] = float(self.conn.lane.getMaxSpeed(lane))
+        return v
 
     def read_fcd(self) -> FcdRows:
         """Position, speed, acceleration and leader of every vehicle in the network."""

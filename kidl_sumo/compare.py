@@ -42,7 +42,7 @@ FIGURES: tuple[tuple[str, str], ...] = (
     ("teleports_yield", "  yield"),
     ("teleports_wrong_lane", "  wrong lane"),
     ("backstop_interventions", "backstop interventions (KIDL)"),
-    ("mean_travel_speed", "mean speed [m/s]"),
+    ("mean_travel_speed", "mean speed, all vehicle-steps [m/s]"),
     ("wall_seconds", "wall time [s]"),
 )
 """(key in a run's figures, row label); the figures :func:`figures` extracts."""
@@ -87,7 +87,7 @@ def figures(summary: dict[str, Any]) -> dict[str, Any]:
                                            if kidl.get("vehicle_steps") else None),
                 "kidl_vehicle_steps": kidl.get("vehicle_steps", 0),
                 "vehicle_steps": tot.get("vehicle_steps", 0),
-                "mean_travel_speed": summary.get("mean_speed"),
+                "mean_travel_speed": tot.get("mean_speed"),
                 "wall_seconds": summary.get("wall_seconds"),
                 "status": summary.get("status")})
     out["kidl_share"] = (out["kidl_vehicle_steps"] / out["vehicle_steps"]
@@ -211,6 +211,10 @@ def compare(sumocfg: Path, *, out: Path, model: Path | None = None,
         v.summary = run_variant(v, out, model=model, end=end, seed=seed, failsafe=failsafe,
                                 sumo_args=sumo_args or [])
         figs.append(figures(v.summary))
+        if v.kidl_vtypes != "none" and not figs[-1]["kidl_vehicle_steps"] and not quiet:
+            print(f"kidl-sumo compare: warning: no vehicle of '{v.label}' was KIDL (no vType "
+                  "carries kidl.model; give --kidl-vtypes, e.g. passenger or all)",
+                  file=sys.stderr, flush=True)
         if not quiet:
             print(f"kidl-sumo compare: [{i}/{len(variants)}] {v.label} done in "
                   f"{time.perf_counter() - t0:.0f} s", file=sys.stderr, flush=True)

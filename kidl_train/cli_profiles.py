@@ -15,7 +15,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                        help=f"{name} model (default {default})")
     p.add_argument("--out", type=Path, default=Path("reports/profiles"))
     p.add_argument("--no-replay", action="store_true",
-                   help="skip the replay on the real datasets in ../shared/data")
+                   help="skip the replay on the real datasets in data/trajectories")
     p.add_argument("--seed", type=int, default=0, help="dataset split seed")
     p.set_defaults(func=_profiles)
 

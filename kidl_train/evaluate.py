@@ -64,7 +64,7 @@ class EvalConfig:
     mlp: MLPConfig = MLPConfig()
     pidl: PIDLConfig = PIDLConfig()
     threads: int = 1  # torch threads
-    shared_root: str | None = None  # parent of data/ (default: $KIDL_SHARED_DIR or ../shared)
+    data_root: str | None = None  # folder of the trajectory files (default data/trajectories)
 
     def seeded(self) -> "EvalConfig":
         """The config with ``seed`` pushed into split, IDM and network settings."""
@@ -144,7 +144,7 @@ def _test_model(driver: Driver, tests: dict[str, PairBatch], train_data: str, mo
 
 def load_datasets(cfg: EvalConfig) -> tuple[dict[str, dict[str, list[Pair]]], dict[str, Any]]:
     """Load, window and split every dataset of ``cfg``; returns splits and loader reports."""
-    root = Path(cfg.shared_root) if cfg.shared_root else None
+    root = Path(cfg.data_root) if cfg.data_root else None
     out, info = {}, {}
     for d in cfg.datasets:
         pairs, report = load_shared(d, criteria=cfg.criteria, root=root)

@@ -2,7 +2,7 @@
 
 Three formats:
 
-* the long format of ``../shared/data`` (one row per sample, SI units), :func:`load_long`;
+* the long format of ``data/trajectories`` (one row per sample, SI units), :func:`load_long`;
 * the raw NGSIM trajectory table as the US DOT publishes it (feet, 10 Hz),
   :func:`load_ngsim_raw`;
 * HighD ``NN_tracks.csv`` + ``NN_tracksMeta.csv`` (25 Hz), :func:`load_highd`.
@@ -23,7 +23,7 @@ from typing import Iterable
 import numpy as np
 import pandas as pd
 
-from .paths import shared_dir
+from .paths import trajectories_dir
 from .trajectories import Pair
 
 log = logging.getLogger(__name__)
@@ -87,7 +87,7 @@ class LoadReport:
 
 @dataclass(frozen=True)
 class DatasetSpec:
-    """One shared dataset: file under ``data/``, label used in tables, windowing."""
+    """One shipped dataset: file under ``data/trajectories/``, label used in tables, windowing."""
 
     name: str
     file: str
@@ -101,19 +101,20 @@ SHARED_DATASETS: dict[str, DatasetSpec] = {
     "ngsim_zhu2020": DatasetSpec("ngsim_zhu2020", "ngsim_zhu2020_events.csv.gz", "NGSIM-Zhu2020"),
     "openacc": DatasetSpec("openacc", "openacc_astazero_human_pairs.csv.gz", "OpenACC-AstaZero"),
 }
-"""The three shared sets (see ``../shared/data/README.md``)."""
+"""The three shipped sets (see ``data/trajectories/README.md``)."""
 
 
 def load_shared(name: str, criteria: PairCriteria = PairCriteria(),
                 root: Path | None = None) -> tuple[list[Pair], LoadReport]:
-    """Load one of :data:`SHARED_DATASETS` from ``<shared>/data``."""
+    """Load one of :data:`SHARED_DATASETS` from ``root`` (default ``data/trajectories`` of
+    the repository, or ``$KIDL_DATA_DIR/trajectories``)."""
     if name not in SHARED_DATASETS:
         raise ValueError(f"unknown dataset {name!r}; known: {sorted(SHARED_DATASETS)}")
     spec = SHARED_DATASETS[name]
-    path = (root or shared_dir()) / "data" / spec.file
+    path = (root or trajectories_dir()) / spec.file
     if not path.is_file():
-        raise FileNotFoundError(f"{path} not found (set KIDL_SHARED_DIR to the folder holding "
-                                f"data/)")
+        raise FileNotFoundError(f"{path} not found (the repository ships it under "
+                                f"data/trajectories/; KIDL_DATA_DIR names another data folder)")
     return load_long(path, dataset=name, criteria=criteria)
 
 

@@ -96,7 +96,7 @@ class ProfileReportConfig:
     models: dict[str, Path] = field(default_factory=lambda: {
         k: Path(v) for k, v in DEFAULT_PROFILE_MODELS.items()})
     out: Path = Path("reports/profiles")
-    replay: bool = True  # replay errors on the real datasets (needs ../shared/data)
+    replay: bool = True  # replay errors on the real datasets (data/trajectories)
     seed: int = 0
 
 

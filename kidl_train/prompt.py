@@ -8,7 +8,7 @@ it and goes into every cache record and model file, so labels of different promp
 never mix.
 
 Prompt v1 is exactly the one the shared label sets were recorded under
-(``../shared/labels/system_message*.txt`` and their ``user_message`` field).
+(``data/labels/system_message*.txt`` and their ``user_message`` field).
 """
 from __future__ import annotations
 

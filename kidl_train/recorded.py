@@ -1,4 +1,4 @@
-"""Label sets as a samples table: the recorded teacher (``../shared/labels``) and live caches.
+"""Label sets as a samples table: the recorded teacher (``data/labels``) and live caches.
 
 Both go through the same parser (:mod:`kidl_train.parsing`), so a recorded label set and a
 live teacher run are voted (:mod:`kidl_train.voting`) by the same code.
@@ -12,7 +12,6 @@ answer was unparseable or the request failed; clipped to [-5, 5]). ``df.attrs`` 
 from __future__ import annotations
 
 import logging
-import os
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -21,7 +20,7 @@ import pandas as pd
 
 from kidl_train.label_cache import STATUS_OK, ReadReport, iter_jsonl, read_cache
 from kidl_train.parsing import A_MAX, ParseStats, parse_answers
-from kidl_train.paths import SHARED_DIR_ENV, shared_dir
+from kidl_train.paths import labels_dir
 from kidl_train.prompt import PROMPT_VERSION, STYLES, get_prompt
 
 log = logging.getLogger(__name__)
@@ -34,23 +33,22 @@ DEFAULT_LABEL_FILES = {
     "cautious": "llm_labels_cautious_v1.jsonl.gz",
     "aggressive": "llm_labels_aggressive_v1.jsonl.gz",
     "uniform": "llm_labels_uniform_v1.jsonl.gz",
+    "wide": "llm_labels_wide_v1.jsonl.gz",
+    "wide_cautious": "llm_labels_wide_cautious_v1.jsonl.gz",
+    "wide_aggressive": "llm_labels_wide_aggressive_v1.jsonl.gz",
 }
 """File names of the shared label sets inside :func:`shared_labels_dir`."""
 
 
 def shared_labels_dir() -> Path:
-    """The shared labels folder: ``$KIDL_SHARED_DIR/labels`` (or ``$KIDL_SHARED_DIR`` itself if
-    it holds the label files), else ``<repo root>/../shared/labels``. Not checked for existence.
-    """
-    base = shared_dir()
-    if os.environ.get(SHARED_DIR_ENV) and not (base / "labels").is_dir() and any(
-            base.glob("llm_labels*.jsonl*")):
-        return base
-    return base / "labels"
+    """The label sets folder: ``data/labels`` of the repository (or ``$KIDL_DATA_DIR/labels``).
+
+    Kept under its old name; see :func:`kidl_train.paths.labels_dir`."""
+    return labels_dir()
 
 
 def default_label_path(name: str = "normal") -> Path:
-    """Path of a shared label set by name (normal, cautious, aggressive, uniform)."""
+    """Path of a label set of ``data/labels`` by name (a key of :data:`DEFAULT_LABEL_FILES`)."""
     try:
         return shared_labels_dir() / DEFAULT_LABEL_FILES[name]
     except KeyError as exc:

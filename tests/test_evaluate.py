@@ -21,8 +21,8 @@ PARAMS = {
 
 @pytest.fixture(scope="module")
 def shared(tmp_path_factory):
-    root = tmp_path_factory.mktemp("shared")
-    (root / "data").mkdir()
+    root = tmp_path_factory.mktemp("data")
+    (root / "trajectories").mkdir()
     for i, (name, p) in enumerate(PARAMS.items()):
         if name == "openacc":  # two long pairs, cut into 60 s windows by evaluate
             pairs = [simulate_pair(p, pair_id=f"oa{k}", n=3601, seed=50 + k, v_mean=20.0,
@@ -30,7 +30,7 @@ def shared(tmp_path_factory):
         else:
             pairs = [simulate_pair(p, pair_id=f"{name}_{k}", n=351, seed=10 * i + k,
                                    v_mean=6.0 + k) for k in range(10)]
-        pairs_to_long(pairs, name).to_csv(root / "data" / SHARED_DATASETS[name].file,
+        pairs_to_long(pairs, name).to_csv(root / "trajectories" / SHARED_DATASETS[name].file,
                                           index=False)
     return root
 
@@ -66,7 +66,7 @@ def test_bootstrap_paired_ranking():
 
 
 def test_evaluate_end_to_end(shared, tmp_path, monkeypatch):
-    monkeypatch.setenv("KIDL_SHARED_DIR", str(shared))
+    monkeypatch.setenv("KIDL_DATA_DIR", str(shared))
     save_idm(tmp_path / "models" / "kidl-test.pt", PARAMS["ngsim_i80"], name="kidl-test")
     out = tmp_path / "gen"
     rc = main(["--out", str(out), "--models", str(tmp_path / "models" / "kidl*.pt"),
@@ -118,9 +118,6 @@ def test_unknown_dataset_is_refused(tmp_path):
 @pytest.mark.slow
 def test_evaluate_on_shared_subset(tmp_path):
     """The real shared sets, 30 pairs each, small GA: runs and ranks (slow, ~1 min)."""
-    from kidl_train.loaders import shared_dir
-    if not (shared_dir() / "data" / SHARED_DATASETS["openacc"].file).is_file():
-        pytest.skip("shared data not present")
     idm = save_idm(tmp_path / "idm.pt")
     out = tmp_path / "gen"
     assert main(["--out", str(out), "--models", str(idm), "--max-pairs", "30",

@@ -8,7 +8,7 @@ from cf_synth import pairs_to_long, simulate_pair
 
 from kidl_sumo.idm import IDMParameters
 from kidl_train.loaders import (FEET, NGSIM_COLUMNS, load_highd, load_long, load_ngsim_raw,
-                                load_shared, shared_dir)
+                                load_shared)
 from kidl_train.splits import SplitConfig, assign_splits, read_splits, write_splits
 from kidl_train.trajectories import PairBatch, cut_windows
 
@@ -234,8 +234,6 @@ def test_batch_padding():
     np.testing.assert_allclose(batch.spacing[0, :50], a.spacing)
 
 
-@pytest.mark.skipif(not (shared_dir() / "data" / "ngsim_i80_pairs.csv.gz").is_file(),
-                    reason="shared data not present")
 def test_shared_i80_loads_whole():
     pairs, rep = load_shared("ngsim_i80")
     assert len(pairs) == 327 and rep.rows_kept == rep.rows_read

@@ -71,8 +71,7 @@ def test_nonfinite_and_clipping_counted() -> None:
 
 def test_shared_label_set_parse_rate() -> None:
     path = default_label_path("normal")
-    if not path.exists():
-        pytest.skip(f"{path} not available")
+
     df = load_recorded(path)
     st = parse_stats(df)
     assert st.n_total == 10_000

@@ -14,8 +14,7 @@ FILES = {"normal": "system_message.txt", "cautious": "system_message_cautious.tx
 @pytest.mark.parametrize("style", STYLES)
 def test_system_message_matches_shared(style: str) -> None:
     path = shared_labels_dir() / FILES[style]
-    if not path.exists():
-        pytest.skip(f"{path} not available")
+
     assert get_prompt(style).system == path.read_text()
 
 
@@ -45,8 +44,7 @@ def test_recorded_user_messages_carry_prompt_identity() -> None:
 
     for style in STYLES:
         path = default_label_path(style)
-        if not path.exists():
-            pytest.skip(f"{path} not available")
+
         df = load_recorded(path)
         assert df.attrs["prompt_hash"] == prompt_hash(style)
 

@@ -9,7 +9,7 @@ from cf_synth import simulate_pair
 from kidl_sumo.idm import IDMModule, IDMParameters, save_idm
 from kidl_sumo.model import Domain, load_model
 from kidl_train.baselines import idm_accel
-from kidl_train.loaders import load_shared, shared_dir
+from kidl_train.loaders import load_shared
 from kidl_train.replay import Driver, ballistic_step, one_step_accel, replay, simulate, wmape
 from kidl_train.trajectories import PairBatch
 
@@ -38,8 +38,6 @@ def test_copy_model_reproduces_recorded_spacing(synth_batch):
     assert np.all(np.isnan(sim.x[~m]))
 
 
-@pytest.mark.skipif(not (shared_dir() / "data" / "ngsim_i80_pairs.csv.gz").is_file(),
-                    reason="shared data not present")
 def test_copy_model_on_real_i80_pairs():
     """Accelerations implied by the recorded speeds, replayed, give back the recorded spacing
     (within the source's own position/speed consistency, a few cm)."""

@@ -68,8 +68,7 @@ def test_reproduces_shared_scenarios() -> None:
     from kidl_train.recorded import default_label_path, load_recorded
 
     path = default_label_path("normal")
-    if not path.exists():
-        pytest.skip(f"{path} not available")
+
     ref = load_recorded(path).groupby("sid").first().reset_index()
     df = sample_scenarios(ScenarioConfig(n=2000, seed=20261213))
     assert np.array_equal(df[["v", "s", "dv", "v_leader"]].to_numpy(),

@@ -42,8 +42,7 @@ def test_sample_label_votes(tmp_path: Path, capsys: pytest.CaptureFixture[str]) 
 
 def test_votes_on_recorded(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     path = default_label_path("aggressive")
-    if not path.exists():
-        pytest.skip(f"{path} not available")
+
     assert main(["votes", str(path), "--out", str(tmp_path / "v.parquet")]) == 0
     out = capsys.readouterr().out
     assert "answers 5000" in out and "scenarios 1000" in out

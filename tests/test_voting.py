@@ -119,8 +119,7 @@ def test_shared_label_set_votes() -> None:
     from kidl_train.recorded import default_label_path, load_recorded
 
     path = default_label_path("normal")
-    if not path.exists():
-        pytest.skip(f"{path} not available")
+
     df = load_recorded(path)
     v = majority_vote(df)
     s = vote_stats(df, v)

@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 KT=${KIDL_TRAIN:-kidl-train}
-LABELS=${KIDL_LABELS_DIR:-$(python -c 'from kidl_train.recorded import shared_labels_dir; print(shared_labels_dir())')}
+LABELS=${KIDL_LABELS_DIR:-data/labels}
 V1="$LABELS/llm_labels_v1.jsonl.gz"
 # the uniform coverage set joins every normal-style fit (measured choice, docs/trainer.md);
 # the style sets are trained alone (the coverage set is normal style and styles never mix)

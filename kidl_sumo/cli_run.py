@@ -68,4 +68,6 @@ def _inspect(args: argparse.Namespace) -> int:
         print(json.dumps(model.card.metadata, indent=2))
     else:
         print("\n".join(model.card.summary_lines()))
+        from kidl_sumo.coverage import coverage_lines  # the label coverage (issue 10)
+        print("\n".join(coverage_lines(model.card.metadata)))
     return 0

@@ -25,16 +25,55 @@ def _config(args: argparse.Namespace, **overrides: Any) -> Any:
         raise UserError(f"bad fit config: {exc}") from exc
 
 
+def label_sets(args: argparse.Namespace) -> list[Any]:
+    """``--labels`` (repeatable) with ``--weight`` (one per --labels, or none), plus the older
+    ``--extra-labels``; empty: the config's ``labels``."""
+    from kidl_train.fit import LabelSet
+
+    files = list(args.labels or [])
+    weights = list(getattr(args, "weight", None) or [])
+    if weights and len(weights) != len(files):
+        raise UserError(f"--weight given {len(weights)} times for {len(files)} --labels; give "
+                        "one weight per label set or none")
+    try:
+        sets = [LabelSet(file=f, weight=w) for f, w in
+                zip(files, weights or [1.0] * len(files))]
+    except ValueError as exc:
+        raise UserError(str(exc)) from exc
+    if args.extra_labels:
+        sets.append(LabelSet(file=args.extra_labels))
+    return sets
+
+
 def cmd_fit(args: argparse.Namespace) -> int:
     """Fit one variant and export the model file."""
-    from kidl_train.fit import fit_files
+    from kidl_train.fit import fit_files, resolve_label_file
 
     cfg = _config(args, variant=args.variant)
     if args.threads is not None:
         cfg.train.threads = args.threads
-    res = fit_files(args.labels, cfg, args.out, extra_labels=args.extra_labels,
-                    style=args.style, progress=not args.no_progress, name=args.name)
+    if args.domain_check is not None:
+        cfg.domain_check = args.domain_check
+    sets = label_sets(args) or list(cfg.labels)
+    if not sets:
+        raise UserError("no label set: give --labels FILE (repeatable) or labels = [...] in "
+                        "the --config TOML")
+    for ls in sets:
+        if not resolve_label_file(ls.file).is_file():
+            raise UserError(f"label file {ls.file} not found")
+    try:
+        res = fit_files(sets, cfg, args.out, style=args.style, progress=not args.no_progress,
+                        name=args.name)
+    except ValueError as exc:
+        raise UserError(str(exc)) from exc
     m, st = res.metrics, res.stability
+    for s in m.get("sets", []):
+        sc = s["scenarios"]
+        drop = s.get("dropped_outside_domain", 0)
+        print(f"label set {s['name']} (weight {s['weight']:g}): {sc['train']} train / "
+              f"{sc['val']} val / {sc['test']} test scenarios, {s['train_rows']} training rows"
+              + (f", {drop} scenarios outside the domain dropped" if drop else "")
+              + f"; test WMAPE {s.get('test_wmape', float('nan')):.3f}")
     mm = st.get("min_string_margin")
     print(f"wrote {args.out}: variant {cfg.variant}, test WMAPE {m.get('test_wmape', float('nan')):.3f}"
           f" (vs voted labels, {m.get('test', 0)} scenarios), monotonicity violations "
@@ -81,19 +120,21 @@ def _parse_thetas(text: str) -> list[float]:
 
 def cmd_sweep_theta(args: argparse.Namespace) -> int:
     """Fit the kidl variant for each theta_str; error and min string margin per weight."""
-    from kidl_train.fit import fit_samples, load_samples
+    from kidl_train.fit import load_samples
     from kidl_train.stability_plots import plot_theta_sweep
 
     thetas = _parse_thetas(args.thetas)
-    samples = load_samples(args.labels, args.style)
-    extra = load_samples(args.extra_labels, args.style) if args.extra_labels else None
+    from kidl_train.fit import fit_sets, resolve_label_file
+    sets_cfg = label_sets(args)
+    sets = [(Path(ls.file).name, ls.weight, load_samples(resolve_label_file(ls.file), args.style))
+            for ls in sets_cfg]
     rows = []
     for th in thetas:
         cfg = _config(args, variant="kidl")
         cfg.loss.theta_str = th
         if args.threads is not None:
             cfg.train.threads = args.threads
-        res = fit_samples(samples, cfg, extra, progress=not args.no_progress)
+        res = fit_sets(sets, cfg, progress=not args.no_progress)
         st = res.stability
         rows.append({"theta_str": th, "test_wmape": res.metrics.get("test_wmape"),
                      "test_mse": res.metrics.get("test_mse"),
@@ -114,8 +155,7 @@ def cmd_sweep_theta(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     seed = _config(args, variant="kidl").seed
-    summary = {"labels": Path(args.labels).name,
-               "extra_labels": Path(args.extra_labels).name if args.extra_labels else None,
+    summary = {"labels": [{"file": Path(ls.file).name, "weight": ls.weight} for ls in sets_cfg],
                "seed": seed, "config": args.config, "rows": rows, "chosen_theta_str": chosen,
                "rule": "smallest theta_str whose model is string stable at every equilibrium "
                        "and monotone on the grid"}
@@ -133,7 +173,11 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=None, help="split/initialisation seed (default 0)")
     p.add_argument("--style", default=None, help="keep only samples of this driver style")
     p.add_argument("--extra-labels", default=None,
-                   help="extra label set added to training/validation (e.g. the uniform set)")
+                   help="one more label set (older form of a second --labels)")
+    p.add_argument("--weight", type=float, action="append", default=None,
+                   help="per-sample weight of the matching --labels set (repeat, in order)")
+    p.add_argument("--domain-check", choices=("refuse", "drop"), default=None,
+                   help="labels outside the fit domain: refuse the set (default) or drop them")
     p.add_argument("--threads", type=int, default=None, help="torch threads (default 1)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
@@ -144,7 +188,9 @@ def register(subparsers: Any) -> None:
 
     p = subparsers.add_parser("fit", help="distil a student variant from LLM labels")
     p.add_argument("--variant", choices=VARIANTS, default="kidl")
-    p.add_argument("--labels", required=True, help="recorded label set or label cache (.jsonl[.gz])")
+    p.add_argument("--labels", action="append", default=None,
+                   help="recorded label set or label cache (.jsonl[.gz]); repeat for several "
+                        "sets (default: labels = [...] of --config)")
     p.add_argument("--out", required=True, help="model file to write (.pt)")
     p.add_argument("--name", default=None, help="model name in the card (default: file stem)")
     _common(p)
@@ -158,7 +204,7 @@ def register(subparsers: Any) -> None:
     p.set_defaults(func=cmd_stability)
 
     p = subparsers.add_parser("sweep-theta", help="error and string margin against theta_str")
-    p.add_argument("--labels", required=True)
+    p.add_argument("--labels", action="append", required=True, help="label set (repeatable)")
     p.add_argument("--thetas", default="0,0.1,0.3,0.6,0.9,1.5,3",
                    help="comma-separated theta_str values")
     p.add_argument("--out", default="reports/theta_sweep", help="directory for JSON and PNG")

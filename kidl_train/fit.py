@@ -12,8 +12,13 @@ mono      the majority vote                      yes         no
 kidl      the majority vote                      yes         yes
 ========  =====================================  ==========  ==========
 
-Scenarios are split 80/10/10 (seeded) into train/validation/test before the rows are chosen,
-so no scenario's samples leak across splits. Validation and test always compare against the
+A fit takes any number of label sets (``FitConfig.labels`` or ``kidl-train fit --labels A
+--labels B``), each with an optional per-sample weight; each set is split 80/10/10 (seeded)
+into train/validation/test by scenario before the rows are chosen, so no scenario's samples
+leak across splits. The fit's domain (``domain_v/s/dv``) is checked against every set: with
+``domain_check = "refuse"`` (default) a set with scenarios outside it is refused with their
+count, with ``"drop"`` those scenarios are left out and counted in the card. ``test_*``
+metrics are the first set's test scenarios; ``sets`` in the metrics gives each set's own. Validation and test always compare against the
 voted labels. Early stopping keeps the state with the lowest validation objective
 (validation MSE plus the variant's stability terms on fixed points); the test WMAPE is
 ``sum |a_hat - a_vote| / sum |a_vote|`` over the test scenarios.
@@ -69,6 +74,27 @@ class TrainConfig:
     threads: int = 1  # torch intra-op threads (2 threads on 2 busy cores measured far slower)
 
 
+DOMAIN_CHECKS = ("refuse", "drop")
+"""What a fit does with label scenarios outside its domain: refuse the set, or leave them out."""
+
+
+@dataclass
+class LabelSet:
+    """One label file of a fit and the weight of its training rows in the MSE."""
+
+    file: str  # recorded label set or label cache (.jsonl[.gz]); relative: cwd, else repo root
+    weight: float = 1.0  # per-sample weight of this set's rows in the (weighted) MSE [-]
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.weight, (int, float)) and math.isfinite(self.weight)
+                and self.weight > 0):
+            raise ValueError(f"label set {self.file}: weight {self.weight!r} must be > 0")
+
+    @property
+    def name(self) -> str:
+        return Path(self.file).name
+
+
 @dataclass
 class FitConfig:
     """Everything one fit needs; loadable from TOML (sections student, loss, train, stability)."""
@@ -81,6 +107,8 @@ class FitConfig:
     domain_s: list[float] = field(default_factory=lambda: [0.1, 100.0])  # [m]
     domain_dv: list[float] = field(default_factory=lambda: [-5.0, 5.0])  # [m/s]
     val_domain_points: int = 4096  # fixed uniform points for the validation C_mon
+    labels: list[LabelSet] = field(default_factory=list)  # label sets (CLI --labels overrides)
+    domain_check: str = "refuse"  # one of DOMAIN_CHECKS
     student: StudentConfig = field(default_factory=StudentConfig)
     loss: LossConfig = field(default_factory=LossConfig)
     train: TrainConfig = field(default_factory=TrainConfig)
@@ -91,6 +119,13 @@ class FitConfig:
             raise ValueError(f"variant {self.variant!r} is not one of {VARIANTS}")
         if len(self.split) != 3 or abs(sum(self.split) - 1.0) > 1e-6 or min(self.split) < 0:
             raise ValueError(f"split {self.split} must be three shares summing to 1")
+        if self.domain_check not in DOMAIN_CHECKS:
+            raise ValueError(f"domain_check {self.domain_check!r} is not one of {DOMAIN_CHECKS}")
+        self.labels = [as_label_set(x) for x in self.labels]
+        for name in ("domain_v", "domain_s", "domain_dv"):
+            lo_hi = getattr(self, name)
+            if len(lo_hi) != 2 or not lo_hi[0] < lo_hi[1]:
+                raise ValueError(f"{name} {lo_hi} must be [low, high] with low < high")
 
     @property
     def domain(self) -> Domain:
@@ -106,6 +141,21 @@ class FitConfig:
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
+
+
+def as_label_set(item: Any) -> LabelSet:
+    """A :class:`LabelSet` from a path, a ``{file, weight}`` table or a LabelSet."""
+    if isinstance(item, LabelSet):
+        return item
+    if isinstance(item, (str, Path)):
+        return LabelSet(file=str(item))
+    if isinstance(item, dict):
+        unknown = set(item) - {"file", "weight"}
+        if unknown or "file" not in item:
+            raise ValueError(f"a label set needs 'file' (and optionally 'weight'), got "
+                             f"{sorted(item)}")
+        return LabelSet(file=str(item["file"]), weight=float(item.get("weight", 1.0)))
+    raise ValueError(f"a label set is a path or a {{file, weight}} table, not {item!r}")
 
 
 def _build(cls: type, data: dict[str, Any]) -> Any:
@@ -149,6 +199,16 @@ class LabelSplit:
     test_x: np.ndarray
     test_y: np.ndarray
     n_scenarios: dict[str, int]
+    train_w: np.ndarray | None = None  # per-row weights of the MSE (None: all 1)
+    val_w: np.ndarray | None = None
+    sets: list[dict[str, Any]] = field(default_factory=list)  # per set: name, weight, counts,
+    # and its own test rows (test_x, test_y) for per-set metrics
+
+    def weights(self, part: str) -> np.ndarray:
+        """Row weights of ``part`` ('train' or 'val'), ones where none were given."""
+        w = getattr(self, f"{part}_w")
+        n = len(getattr(self, f"{part}_y"))
+        return np.ones(n) if w is None else np.asarray(w, dtype=np.float64)
 
 
 def split_scenarios(sids: np.ndarray, shares: list[float], seed: int
@@ -246,6 +306,9 @@ def train_student(data: LabelSplit, config: FitConfig, progress: bool = False,
 
     x_tr, y_tr = _tensor(data.train_x), _tensor(data.train_y)
     x_va, y_va = _tensor(data.val_x), _tensor(data.val_y)
+    w_tr, w_va = _tensor(data.weights("train")), _tensor(data.weights("val"))
+    if bool((w_tr == w_tr[0]).all()) and bool((w_va == w_va[0]).all()):
+        w_tr = w_va = None  # all equal: the plain mean (bit-identical to an unweighted fit)
     model = StudentMLP(config.student)
     model.set_normalisation(x_tr, y_tr)
     opt = torch.optim.Adam(model.parameters(), lr=tcfg.lr, weight_decay=tcfg.weight_decay)
@@ -255,7 +318,7 @@ def train_student(data: LabelSplit, config: FitConfig, progress: bool = False,
 
     def val_objective() -> dict[str, float]:
         total, parts = kidl_loss(model, x_va, y_va, lcfg, domain, use_mon, False,
-                                 domain_points=val_pts)
+                                 domain_points=val_pts, weight=w_va)
         obj = float(total.detach())
         if use_str:
             c_str, mmin = string_penalty(model, domain, lcfg, jitter=False, create_graph=False)
@@ -280,13 +343,14 @@ def train_student(data: LabelSplit, config: FitConfig, progress: bool = False,
         if bs < n:
             idx = torch.randint(0, n, (bs,), generator=gen)
             xb, yb = x_tr[idx], y_tr[idx]
+            wb = None if w_tr is None else w_tr[idx]
         else:
-            xb, yb = x_tr, y_tr
+            xb, yb, wb = x_tr, y_tr, w_tr
         warm = step <= tcfg.warmup_steps
         ramp = 1.0 if tcfg.stab_ramp_steps <= 0 else min(
             1.0, (step - tcfg.warmup_steps) / tcfg.stab_ramp_steps)
         loss, parts = kidl_loss(model, xb, yb, lcfg, domain, use_mon and not warm,
-                                use_str and not warm, generator=gen, ramp=ramp)
+                                use_str and not warm, generator=gen, ramp=ramp, weight=wb)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
@@ -329,6 +393,10 @@ def train_student(data: LabelSplit, config: FitConfig, progress: bool = False,
     metrics.update(_metrics(model, data.test_x, data.test_y, "test"))
     if extra_test is not None:
         metrics.update(_metrics(model, extra_test.test_x, extra_test.test_y, "extra_test"))
+    if data.sets:
+        metrics["sets"] = [
+            {**{k: v for k, v in s.items() if k not in ("test_x", "test_y")},
+             **_metrics(model, s["test_x"], s["test_y"], "test")} for s in data.sets]
     metrics["verdict"] = verdict(report)
     log.info("%s: test WMAPE %.3f, %s (%.1f s)", config.variant, metrics.get("test_wmape", 0),
              metrics["verdict"], train_time)
@@ -336,19 +404,78 @@ def train_student(data: LabelSplit, config: FitConfig, progress: bool = False,
                      history=history)
 
 
-def _concat(a: LabelSplit, b: LabelSplit) -> LabelSplit:
+def combine_splits(parts: list[tuple[str, float, LabelSplit]]) -> LabelSplit:
+    """One training set from several label sets' splits ``(name, weight, split)``.
+
+    Train and validation rows are concatenated with per-row weights; ``test_*`` stays the
+    first set's (so a fit's headline test WMAPE is comparable across fits), and ``sets``
+    keeps every set's own test rows and scenario counts.
+    """
+    if not parts:
+        raise ValueError("a fit needs at least one label set")
     cat = np.concatenate
+    first = parts[0][2]
+    sets = []
+    for name, w, sp in parts:
+        sets.append({"name": name, "weight": float(w),
+                     "scenarios": {k: sp.n_scenarios[k] for k in ("train", "val", "test")},
+                     "train_rows": sp.n_scenarios["train_rows"],
+                     "dropped_outside_domain": sp.n_scenarios.get("dropped_outside_domain", 0),
+                     "test_x": sp.test_x, "test_y": sp.test_y})
+    n_sc = {k: int(sum(sp.n_scenarios[k] for _, _, sp in parts))
+            for k in ("train", "val", "train_rows")}
+    n_sc["test"] = first.n_scenarios["test"]
     return LabelSplit(
-        train_x=cat([a.train_x, b.train_x]), train_y=cat([a.train_y, b.train_y]),
-        val_x=cat([a.val_x, b.val_x]), val_y=cat([a.val_y, b.val_y]),
-        test_x=a.test_x, test_y=a.test_y,  # the test set stays the primary set's
-        n_scenarios={"train": a.n_scenarios["train"] + b.n_scenarios["train"],
-                     "val": a.n_scenarios["val"] + b.n_scenarios["val"],
-                     "test": a.n_scenarios["test"],
-                     "train_rows": a.n_scenarios["train_rows"] + b.n_scenarios["train_rows"],
-                     "extra_train": b.n_scenarios["train"], "extra_val": b.n_scenarios["val"],
-                     "extra_test": b.n_scenarios["test"]},
-    )
+        train_x=cat([sp.train_x for _, _, sp in parts]),
+        train_y=cat([sp.train_y for _, _, sp in parts]),
+        val_x=cat([sp.val_x for _, _, sp in parts]), val_y=cat([sp.val_y for _, _, sp in parts]),
+        test_x=first.test_x, test_y=first.test_y, n_scenarios=n_sc,
+        train_w=cat([np.full(len(sp.train_y), float(w)) for _, w, sp in parts]),
+        val_w=cat([np.full(len(sp.val_y), float(w)) for _, w, sp in parts]),
+        sets=sets)
+
+
+def outside_domain(samples: pd.DataFrame, domain: Domain) -> np.ndarray:
+    """Scenario ids of ``samples`` with v, s or dv outside ``domain`` (sorted, unique)."""
+    bad = np.zeros(len(samples), dtype=bool)
+    for col, (lo, hi) in (("v", domain.v), ("s", domain.s), ("dv", domain.dv)):
+        x = samples[col].to_numpy(float)
+        bad |= (x < lo) | (x > hi)
+    return np.unique(samples.loc[bad, "sid"].to_numpy())
+
+
+def check_domain(samples: pd.DataFrame, domain: Domain, name: str, mode: str = "refuse"
+                 ) -> tuple[pd.DataFrame, int]:
+    """``(samples inside domain, number of scenarios dropped)``; ``mode="refuse"`` raises a
+    ValueError naming the set, the count and the ranges instead of dropping anything."""
+    bad = outside_domain(samples, domain)
+    if len(bad) == 0:
+        return samples, 0
+    n_all = samples["sid"].nunique()
+    rng = {c: (float(samples[c].min()), float(samples[c].max())) for c in ("v", "s", "dv")}
+    msg = (f"label set {name}: {len(bad)} of {n_all} scenarios lie outside the fit domain "
+           f"(v {list(domain.v)}, s {list(domain.s)}, dv {list(domain.dv)}); the set spans "
+           + ", ".join(f"{c} [{lo:g}, {hi:g}]" for c, (lo, hi) in rng.items()))
+    if mode == "refuse":
+        raise ValueError(msg + "; widen domain_v/domain_s/domain_dv or set domain_check = "
+                               "\"drop\"")
+    log.warning("%s: dropped", msg)
+    return samples[~samples["sid"].isin(bad)].reset_index(drop=True), int(len(bad))
+
+
+def fit_sets(sets: list[tuple[str, float, pd.DataFrame]], config: FitConfig,
+             progress: bool = False) -> FitResult:
+    """Fit ``config.variant`` to label sets ``(name, weight, samples)`` (first set: headline
+    test metrics). Each set is domain-checked, split by scenario and voted on its own."""
+    parts = []
+    for name, w, samples in sets:
+        kept, dropped = check_domain(samples, config.domain, name, config.domain_check)
+        sp = prepare_split(kept, config.variant, config.seed, config.split,
+                           config.vote_resolution)
+        sp.n_scenarios["dropped_outside_domain"] = dropped
+        parts.append((name, w, sp))
+    data = combine_splits(parts)
+    return train_student(data, config, progress=progress)
 
 
 def fit_samples(samples: pd.DataFrame, config: FitConfig,
@@ -357,17 +484,13 @@ def fit_samples(samples: pd.DataFrame, config: FitConfig,
     """Fit ``config.variant`` to a samples table (``load_recorded`` layout).
 
     ``extra_samples`` (e.g. the uniform coverage set) are split the same way and added to the
-    training and validation rows; the test metrics stay on ``samples``' test scenarios, and
-    ``extra_test_*`` metrics report the extra set's own test scenarios.
+    training and validation rows; the test metrics stay on ``samples``' test scenarios.
+    (:func:`fit_sets` takes any number of sets with weights.)
     """
-    data = prepare_split(samples, config.variant, config.seed, config.split,
-                         config.vote_resolution)
-    extra = None
+    sets = [("labels", 1.0, samples)]
     if extra_samples is not None:
-        extra = prepare_split(extra_samples, config.variant, config.seed, config.split,
-                              config.vote_resolution)
-        data = _concat(data, extra)
-    return train_student(data, config, progress=progress, extra_test=extra)
+        sets.append(("extra", 1.0, extra_samples))
+    return fit_sets(sets, config, progress=progress)
 
 
 # ----------------------------------------------------------------------------- files
@@ -409,9 +532,17 @@ def _to_jsonable(obj: Any) -> Any:
 
 def export_model(result: FitResult, path: str | Path, *, name: str, teacher: str,
                  style: str, prompt_hash: str | None, label_set_hash: str | None,
-                 labels: dict[str, Any] | None = None, description: str = "") -> Path:
-    """Write ``result.model`` as a contract TorchScript file with its model card."""
+                 labels: dict[str, Any] | None = None, description: str = "",
+                 coverage_samples: pd.DataFrame | None = None) -> Path:
+    """Write ``result.model`` as a contract TorchScript file with its model card.
+
+    ``coverage_samples`` (the training label sets' samples): their scenarios' label coverage
+    (:class:`kidl_sumo.coverage.Coverage`) goes into the card as ``coverage``.
+    """
     cfg = result.config
+    coverage = None
+    if coverage_samples is not None:
+        coverage = label_coverage(coverage_samples, cfg.domain).to_dict()
     training = {
         "variant": cfg.variant,
         "seed": cfg.seed,
@@ -430,43 +561,90 @@ def export_model(result: FitResult, path: str | Path, *, name: str, teacher: str
     return save_model(result.model, path, name=name, domain=cfg.domain, description=desc,
                       teacher=teacher, prompt_hash=prompt_hash, label_set_hash=label_set_hash,
                       style=style, training=_to_jsonable(training),
-                      stability=_to_jsonable(result.stability))
+                      stability=_to_jsonable(result.stability), coverage=coverage)
 
 
-def fit_files(labels: str | Path, config: FitConfig, out: str | Path,
+def label_coverage(samples: pd.DataFrame, domain: Domain | None = None) -> Any:
+    """:class:`kidl_sumo.coverage.Coverage` of the scenarios with a valid label (inside
+    ``domain`` if given)."""
+    from kidl_sumo.coverage import Coverage
+
+    ok = samples[samples["vacc"].notna()]
+    sc = ok.drop_duplicates("sid")[["v", "s", "dv"]].to_numpy(np.float64)
+    if domain is not None:
+        lo, hi = np.asarray(domain.lower), np.asarray(domain.upper)
+        sc = sc[np.all((sc >= lo) & (sc <= hi), axis=1)]
+    return Coverage.from_inputs(sc, source="training label scenarios with a valid label")
+
+
+def resolve_label_file(file: str | Path) -> Path:
+    """A label file path: as given if it exists (or is absolute), else relative to the
+    repository root (so a TOML's ``data/labels/...`` works from any directory)."""
+    from .paths import repo_root
+
+    p = Path(file).expanduser()
+    if p.is_absolute() or p.exists():
+        return p
+    q = repo_root() / p
+    return q if q.exists() else p
+
+
+def fit_files(labels: str | Path | list[Any], config: FitConfig, out: str | Path,
               extra_labels: str | Path | None = None, style: str | None = None,
               progress: bool = False, name: str | None = None) -> FitResult:
-    """Load label files, fit, and export to ``out`` (the ``kidl-train fit`` command)."""
+    """Load label files, fit, and export to ``out`` (the ``kidl-train fit`` command).
+
+    ``labels``: one path, or a list of paths / :class:`LabelSet` / ``{file, weight}`` tables
+    (an empty list: ``config.labels``); ``extra_labels`` is appended (older form).
+    """
     from .prompt import prompt_hash
     from .voting import label_set_hash
 
-    labels = Path(labels)
-    samples = load_samples(labels, style)
-    st = style or samples_style(samples)
-    extra = None
-    info: dict[str, Any] = {"file": labels.name, "label_set_hash": label_set_hash(samples),
-                            "n_samples": int(len(samples)),
-                            "n_valid": int(samples["vacc"].notna().sum()),
-                            "extra_labels": None}
+    items = list(labels) if isinstance(labels, (list, tuple)) else [labels]
+    sets_cfg = [as_label_set(x) for x in items] or list(config.labels)
     if extra_labels is not None:
-        extra_labels = Path(extra_labels)
-        extra = load_samples(extra_labels, st)
-        info["extra_labels"] = {"file": extra_labels.name,
-                                "label_set_hash": label_set_hash(extra),
-                                "n_samples": int(len(extra))}
-    result = fit_samples(samples, config, extra, progress=progress)
-    combined = samples if extra is None else pd.concat([samples, extra], ignore_index=True)
-    teacher = f"recorded: {labels.name}" + (f" + {extra_labels.name}" if extra_labels else "")
+        sets_cfg.append(LabelSet(file=str(extra_labels)))
+    if not sets_cfg:
+        raise ValueError("no label set given (--labels, or labels = [...] in the config)")
+    config.labels = sets_cfg
+    loaded = []
+    for i, ls in enumerate(sets_cfg):
+        path = resolve_label_file(ls.file)
+        df = load_samples(path, style)
+        st_i = samples_style(df)
+        loaded.append((path, ls.weight, df, st_i))
+    st = style or loaded[0][3]
+    mixed = sorted({s for *_, s in loaded} - {st})
+    if mixed:
+        raise ValueError(f"label sets mix driver styles ({st} and {mixed}); styles never mix "
+                         f"in one fit (pass --style to keep one)")
+    result = fit_sets([(p.name, w, df) for p, w, df, _ in loaded], config, progress=progress)
+    per_set = {s["name"]: s for s in result.metrics.get("sets", [])}
+    info: dict[str, Any] = {"sets": [], "n_samples": 0, "n_valid": 0}
+    for p, w, df, _ in loaded:
+        s = per_set.get(p.name, {})
+        info["sets"].append({"file": p.name, "label_set_hash": label_set_hash(df),
+                             "weight": w, "n_samples": int(len(df)),
+                             "n_valid": int(df["vacc"].notna().sum()),
+                             "scenarios": s.get("scenarios"),
+                             "dropped_outside_domain": s.get("dropped_outside_domain", 0)})
+        info["n_samples"] += int(len(df))
+        info["n_valid"] += int(df["vacc"].notna().sum())
+    combined = pd.concat([df for _, _, df, _ in loaded], ignore_index=True)
+    teacher = "recorded: " + " + ".join(p.name for p, *_ in loaded)
     out_name = name or Path(out).stem
     # the recorded loader verifies the user messages against prompt v1 (None if they differ)
-    p_hash = samples.attrs.get("prompt_hash", prompt_hash(st))
+    hashes = {df.attrs.get("prompt_hash", prompt_hash(st)) for _, _, df, _ in loaded}
+    p_hash = hashes.pop() if len(hashes) == 1 else None
     info["prompt_verified"] = p_hash is not None
     export_model(result, out, name=out_name, teacher=teacher, style=st,
                  prompt_hash=p_hash, label_set_hash=label_set_hash(combined),
-                 labels=info)
+                 labels=info, coverage_samples=combined)
     return result
 
 
-__all__ = ["VARIANTS", "TrainConfig", "FitConfig", "LabelSplit", "FitResult", "load_config",
+__all__ = ["VARIANTS", "DOMAIN_CHECKS", "LabelSet", "as_label_set", "combine_splits",
+           "outside_domain", "check_domain", "fit_sets", "resolve_label_file",
+           "TrainConfig", "FitConfig", "LabelSplit", "FitResult", "load_config",
            "config_from_dict", "split_scenarios", "prepare_split", "train_student",
            "fit_samples", "load_samples", "samples_style", "export_model", "fit_files"]

@@ -124,13 +124,14 @@ def string_penalty(model: Model, domain: Domain, cfg: LossConfig,
 
 def kidl_loss(model: Model, x: torch.Tensor, y: torch.Tensor, cfg: LossConfig, domain: Domain,
               use_mon: bool, use_str: bool, generator: torch.Generator | None = None,
-              domain_points: torch.Tensor | None = None, ramp: float = 1.0
-              ) -> tuple[torch.Tensor, dict[str, float]]:
+              domain_points: torch.Tensor | None = None, ramp: float = 1.0,
+              weight: torch.Tensor | None = None) -> tuple[torch.Tensor, dict[str, float]]:
     """Total loss and its parts (floats: mse, c_mon, c_str, min_margin) for a batch.
 
     ``x[N, 3]`` rows ``[v, s, dv]``, ``y[N]`` labels [m/s^2]. ``domain_points`` overrides the
     random uniform points of C_mon (used for a fixed validation set); ``ramp`` in [0, 1]
-    scales both stability weights (a warm-up ramp).
+    scales both stability weights (a warm-up ramp). ``weight[N]`` (optional) makes the MSE
+    the weighted mean ``sum w (pred - y)^2 / sum w`` (per-label-set sample weights).
     """
     parts: dict[str, float] = {}
     if use_mon and cfg.theta_mon > 0:
@@ -151,7 +152,10 @@ def kidl_loss(model: Model, x: torch.Tensor, y: torch.Tensor, cfg: LossConfig, d
     else:
         pred = model(x)
         c_mon = torch.zeros((), dtype=x.dtype)
-    mse = torch.mean((pred - y) ** 2)
+    if weight is None:
+        mse = torch.mean((pred - y) ** 2)
+    else:
+        mse = torch.sum(weight * (pred - y) ** 2) / weight.sum().clamp_min(1e-12)
     total = mse + (ramp * cfg.theta_mon * c_mon if use_mon else 0.0)
     parts["mse"] = float(mse.detach())
     parts["c_mon"] = float(c_mon.detach())

@@ -190,3 +190,88 @@ def test_fit_stable_teacher_all_variants(samples: pd.DataFrame) -> None:
         assert res.metrics["test_wmape"] < 0.5, variant
         if variant in ("mono", "kidl"):
             assert res.stability["monotonicity_violation_share"] == 0.0, variant
+
+
+def test_weighted_mse_is_the_weighted_mean() -> None:
+    m = StudentMLP()
+    x = torch.rand(6, 3) * 10
+    y = torch.arange(6.0)
+    w = torch.tensor([1.0, 1.0, 1.0, 3.0, 3.0, 3.0])
+    with torch.no_grad():
+        err = (m(x) - y) ** 2
+    _, parts = kidl_loss(m, x, y, LossConfig(), Domain(), False, False, weight=w)
+    assert parts["mse"] == pytest.approx(float((w * err).sum() / w.sum()), rel=1e-5)
+    _, plain = kidl_loss(m, x, y, LossConfig(), Domain(), False, False)
+    assert plain["mse"] == pytest.approx(float(err.mean()), rel=1e-5)
+
+
+def test_domain_check_refuses_or_drops(samples: pd.DataFrame) -> None:
+    from kidl_train.fit import check_domain
+
+    far = samples.copy()
+    far.loc[far["sid"] < 7, "dv"] = 12.0  # seven scenarios closing in fast
+    dom = Domain(v=(0.0, 40.0), s=(0.1, 100.0), dv=(-5.0, 5.0))
+    with pytest.raises(ValueError, match=r"wide\.jsonl: 7 of 500 scenarios lie outside"):
+        check_domain(far, dom, "wide.jsonl")
+    kept, dropped = check_domain(far, dom, "wide.jsonl", "drop")
+    assert dropped == 7 and kept["sid"].nunique() == 493
+    kept, dropped = check_domain(far, Domain(v=(0.0, 40.0), s=(0.1, 100.0), dv=(-40.0, 40.0)),
+                                 "wide.jsonl")
+    assert dropped == 0 and len(kept) == len(far)
+
+
+def test_label_sets_in_toml_and_validation(tmp_path: Path) -> None:
+    p = tmp_path / "fit.toml"
+    p.write_text('labels = ["a.jsonl", {file = "b.jsonl", weight = 0.5}]\n'
+                 'domain_dv = [-40.0, 40.0]\n')
+    cfg = load_config(p)
+    assert [(ls.file, ls.weight) for ls in cfg.labels] == [("a.jsonl", 1.0), ("b.jsonl", 0.5)]
+    assert cfg.domain.dv == (-40.0, 40.0)
+    with pytest.raises(ValueError, match="weight"):
+        config_from_dict({"labels": [{"file": "a", "weight": -1}]})
+    with pytest.raises(ValueError, match="domain_check"):
+        config_from_dict({"domain_check": "ignore"})
+
+
+def test_cli_fit_several_label_sets(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Two sets with weights: each says what it contributed; the card lists both and its
+    label coverage; a set outside the domain is refused with one line, exit 2."""
+    from kidl_sumo.coverage import Coverage
+    from kidl_train.cli import main
+
+    a, b = tmp_path / "a.jsonl.gz", tmp_path / "b.jsonl.gz"
+    _write_recorded(a, synthetic_samples(100, seed=3))
+    wide = synthetic_samples(60, seed=4)
+    wide["sid"] += 1000
+    wide["s"] = wide["s"] * 2.0  # gaps up to 200 m
+    _write_recorded(b, wide)
+    cfg = tmp_path / "c.toml"
+    cfg.write_text("domain_s = [0.1, 200.0]\n"
+                   "[train]\nmax_steps = 40\nwarmup_steps = 20\nmin_steps = 40\nthreads = 1\n"
+                   "[student]\nhidden = [8]\n[loss]\nmon_domain_points = 64\neq_n_v = 5\n"
+                   "[stability]\nn_v = 5\nn_mono = 5\n")
+    out = tmp_path / "m.pt"
+    rc = main(["fit", "--variant", "mono", "--labels", str(a), "--labels", str(b),
+               "--weight", "1", "--weight", "0.5", "--out", str(out), "--config", str(cfg),
+               "--no-progress"])
+    assert rc == 0
+    text = capsys.readouterr().out
+    assert "label set a.jsonl.gz (weight 1): 80 train / 10 val / 10 test" in text
+    assert "label set b.jsonl.gz (weight 0.5): 48 train / 6 val / 6 test" in text
+    md = load_model(out).card.metadata
+    sets = md["training"]["labels"]["sets"]
+    assert [(s["file"], s["weight"]) for s in sets] == [("a.jsonl.gz", 1.0), ("b.jsonl.gz", 0.5)]
+    assert md["teacher"] == "recorded: a.jsonl.gz + b.jsonl.gz"
+    cov = Coverage.from_metadata(md)
+    assert cov is not None and cov.n_labels == 160
+    assert cov.covered(np.array([[10.0, 150.0, 0.0]]))[0] or cov.s_dv[-3:].sum() > 0
+    # the same labels against the default 100 m gap domain: refused, one line, exit 2
+    cfg.write_text(cfg.read_text().replace("domain_s = [0.1, 200.0]\n", ""))
+    rc = main(["fit", "--labels", str(a), "--labels", str(b), "--out", str(tmp_path / "n.pt"),
+               "--config", str(cfg), "--no-progress"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "b.jsonl.gz" in err and "outside the fit domain" in err
+    assert not (tmp_path / "n.pt").exists()
+    rc = main(["fit", "--labels", str(a), "--weight", "1", "--weight", "2", "--out",
+               str(tmp_path / "n.pt"), "--config", str(cfg), "--no-progress"])
+    assert rc == 2 and "--weight" in capsys.readouterr().err

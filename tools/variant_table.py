@@ -57,10 +57,12 @@ def measure(path: Path, v1_votes, uni_votes) -> dict:
     dtype = getattr(torch, model.card.dtype)
     v_e = torch.tensor([10.0, 20.0, 30.0], dtype=dtype)
     s_e, _ = find_equilibria(model.module, v_e, model.domain.s)
-    extra = ((md.get("training") or {}).get("labels") or {}).get("extra_labels")
+    lab = (md.get("training") or {}).get("labels") or {}
+    files = [s["file"] for s in lab.get("sets", [])] or [lab.get("file")] + (
+        [lab["extra_labels"]["file"]] if lab.get("extra_labels") else [])
     return {
         "model": path.name, "variant": (md.get("training") or {}).get("variant"),
-        "style": md.get("style"), "extra_labels": extra["file"] if extra else None,
+        "style": md.get("style"), "label_sets": [f for f in files if f],
         "wmape_v1_test": _wmape(model, v1_votes, te),
         "wmape_uniform_test": _wmape(model, uni_votes, ute),
         "wmape_uniform_all": _wmape(model, uni_votes, uni_votes["sid"].unique()),
@@ -74,6 +76,13 @@ def measure(path: Path, v1_votes, uni_votes) -> dict:
     }
 
 
+def _sets(files: list[str]) -> str:
+    """Short names of label files: llm_labels_wide_v1.jsonl.gz -> wide."""
+    names = [f.replace("llm_labels_", "").replace(".jsonl.gz", "").replace("_v1", "")
+             for f in files]
+    return " + ".join(n if n != "v1" else "v1" for n in names)
+
+
 def markdown(rows: list[dict]) -> str:
     head = ("| model | variant | WMAPE v1 test | WMAPE uniform test | mono violations | "
             "min string margin [1/s^2] | string-stable equilibria | free-road speed [m/s] | "
@@ -85,7 +94,7 @@ def markdown(rows: list[dict]) -> str:
             (", string stable" if r["string_stable"] else ", string unstable")
         fr = r["free_road_speed"]
         lines.append(
-            f"| {r['model']} | {r['variant']}{' + uniform' if r['extra_labels'] else ''} | "
+            f"| {r['model']} | {r['variant']} ({_sets(r['label_sets'])}) | "
             f"{r['wmape_v1_test']:.3f} | {r['wmape_uniform_test']:.3f} | "
             f"{100 * r['monotonicity_violation_share']:.2f}% | "
             f"{'n/a' if mm is None else f'{mm:+.4f}'} | "

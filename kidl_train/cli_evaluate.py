@@ -15,7 +15,8 @@ from .paths import repo_root
 
 log = logging.getLogger(__name__)
 
-DEFAULT_MODELS = "models/kidl*.pt"
+DEFAULT_MODELS = ["models/kidl*.pt", "models/idm.pt"]
+"""Models tested by default: every shipped KIDL model and the reference IDM (README table)."""
 
 
 def find_models(patterns: list[str]) -> list[str]:
@@ -38,7 +39,7 @@ def config_from_args(args: argparse.Namespace) -> EvalConfig:
         baselines=tuple(args.baselines), window_s=args.window, max_pairs=args.max_pairs,
         idm=IDMCalibConfig(popsize=args.ga_popsize, maxiter=args.ga_generations),
         mlp=replace(MLPConfig(), max_epochs=args.epochs), pidl=PIDLConfig(),
-        threads=args.threads)
+        threads=args.threads, progress=not getattr(args, "no_progress", False))
     return cfg
 
 
@@ -63,8 +64,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", required=True, type=Path, help="output directory")
     p.add_argument("--datasets", nargs="+", default=list(SHARED_DATASETS),
                    help=f"shared datasets (default: all of {list(SHARED_DATASETS)})")
-    p.add_argument("--models", nargs="+", default=[DEFAULT_MODELS],
-                   help=f"contract model files or globs to test (default {DEFAULT_MODELS})")
+    p.add_argument("--models", nargs="+", default=list(DEFAULT_MODELS),
+                   help=f"contract model files or globs to test (default {' '.join(DEFAULT_MODELS)})")
+    p.add_argument("--no-progress", action="store_true", help="no progress bars")
     p.add_argument("--seed", type=int, default=0, help="seed of splits, GA and networks")
     p.add_argument("--baselines", nargs="+", default=list(BASELINES), choices=BASELINES,
                    help="baselines to train (IDM is always fitted: it is the normaliser)")

@@ -17,6 +17,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-replay", action="store_true",
                    help="skip the replay on the real datasets in data/trajectories")
     p.add_argument("--seed", type=int, default=0, help="dataset split seed")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_profiles)
 
 
@@ -24,7 +25,8 @@ def _profiles(args: argparse.Namespace) -> int:
     models = {name: getattr(args, name) for name in DEFAULT_PROFILE_MODELS}
     result = write_profile_report(ProfileReportConfig(models=models, out=args.out,
                                                       replay=not args.no_replay,
-                                                      seed=args.seed))
+                                                      seed=args.seed,
+                                                      progress=not args.no_progress))
     print(json.dumps({k: v for k, v in result.items() if k != "ordering_exceptions"},
                      indent=2, default=float))
     n = len(result["ordering_exceptions"])

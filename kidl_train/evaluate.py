@@ -64,6 +64,7 @@ class EvalConfig:
     mlp: MLPConfig = MLPConfig()
     pidl: PIDLConfig = PIDLConfig()
     threads: int = 1  # torch threads
+    progress: bool = True  # progress bars (shown on a terminal only)
     data_root: str | None = None  # folder of the trajectory files (default data/trajectories)
 
     def seeded(self) -> "EvalConfig":
@@ -189,7 +190,8 @@ def run_evaluation(cfg: EvalConfig, out_dir: str | Path) -> EvalResult:
     rows: list[dict] = []
     per_pair: list[pd.DataFrame] = []
     fits: dict[str, dict[str, Any]] = {}
-    for d in tqdm(cfg.datasets, desc="baselines (per train set)", disable=None):
+    quiet = None if cfg.progress else True  # None: tqdm shows bars on a terminal only
+    for d in tqdm(cfg.datasets, desc="baselines (per train set)", disable=quiet):
         tr, va = batches[d]["train"], batches[d]["val"]
         fits[d] = {}
         log.info("training baselines on %s (%d train, %d val pairs)", d, len(tr), len(va))
@@ -223,7 +225,7 @@ def run_evaluation(cfg: EvalConfig, out_dir: str | Path) -> EvalResult:
             rows += r
             per_pair += pp
     kidl_info = {}
-    for f in cfg.models:
+    for f in tqdm(cfg.models, desc="models (replay on every test set)", disable=quiet):
         path = Path(f)
         model = load_model(path)
         name, train_label = model_label(path, model)

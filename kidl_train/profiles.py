@@ -98,24 +98,32 @@ class ProfileReportConfig:
     out: Path = Path("reports/profiles")
     replay: bool = True  # replay errors on the real datasets (data/trajectories)
     seed: int = 0
+    progress: bool = True  # progress bar of the replay (shown on a terminal only)
 
 
-def replay_errors(models: dict[str, CarFollowingModel], seed: int = 0) -> pd.DataFrame:
+def replay_errors(models: dict[str, CarFollowingModel], seed: int = 0,
+                  progress: bool = True) -> pd.DataFrame:
     """Spacing RMSE, speed RMSE, WMAPE and collisions of each profile on each dataset's test
     split (the splits of ``kidl-train evaluate``)."""
     from .evaluate import EvalConfig, contract_driver, load_datasets
     from .replay import replay
+    from tqdm import tqdm
+
     from .trajectories import PairBatch
     splits, _ = load_datasets(EvalConfig(seed=seed))
     rows = []
+    bar = tqdm(total=len(splits) * len(models), desc="profile replay", unit="run",
+               disable=None if progress else True)
     for data, parts in splits.items():
         batch = PairBatch.from_pairs(parts["test"])
         for name, model in models.items():
+            bar.update(1)
             metrics, _ = replay(batch, contract_driver(model))
             p = metrics.pooled
             rows.append({"profile": name, "dataset": data, "spacing_rmse": p["spacing_rmse"],
                          "speed_rmse": p["speed_rmse"], "wmape": p["wmape"],
                          "collisions": p["collisions"], "pairs": p["pairs"]})
+    bar.close()
     return pd.DataFrame(rows)
 
 
@@ -192,7 +200,7 @@ def write_profile_report(cfg: ProfileReportConfig) -> dict[str, Any]:
                               "min_margins": {c.name: float(np.nanmin(c.margin))
                                               for c in curves}}
     if cfg.replay:
-        errors = replay_errors(models, cfg.seed)
+        errors = replay_errors(models, cfg.seed, cfg.progress)
         errors.to_csv(cfg.out / "profile_replay.csv", index=False)
         best = errors.loc[errors.groupby("dataset")["spacing_rmse"].idxmin()]
         lines += ["", "## Replay on real trajectories (test splits of `kidl-train evaluate`)",

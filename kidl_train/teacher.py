@@ -237,6 +237,7 @@ class Teacher:
         self.cfg = cfg
         self.prompt = prompt or get_prompt(cfg.style)
         self._rng = random.Random(cfg.jitter_seed)
+        self._reached = False  # True once the endpoint has answered any request
 
     def backoff_s(self, retry: int) -> float:
         """Wait before retry number ``retry`` (0-based): base * 2^retry, capped, x U(0.5, 1.5)."""
@@ -260,10 +261,16 @@ class Teacher:
                        ) -> tuple[str, str | None, dict[str, Any] | None]:
         try:
             resp = await client.post(self.cfg.url, json=body)
+        except httpx.ConnectError as exc:
+            if not self._reached:  # refused / unresolvable before any answer: fail fast
+                raise TeacherError(f"{self.cfg.url}: cannot connect ({exc or type(exc).__name__})"
+                                   "; is the server running and --base-url right?") from exc
+            raise _Retry(f"connection ({type(exc).__name__})") from exc
         except httpx.TimeoutException as exc:
             raise _Retry(f"timeout ({type(exc).__name__})") from exc
         except httpx.TransportError as exc:
             raise _Retry(f"connection ({type(exc).__name__})") from exc
+        self._reached = True  # the endpoint answered once: later refusals are retried
         code = resp.status_code
         if code == 200:
             try:

@@ -108,7 +108,11 @@ def test_register_adds_evaluate_subcommand():
     cli_evaluate.register(sub)
     args = ap.parse_args(["evaluate", "--out", "x", "--datasets", "openacc", "--seed", "3"])
     assert args.func is cli_evaluate.cmd_evaluate and args.seed == 3
-    assert args.datasets == ["openacc"] and args.models == [cli_evaluate.DEFAULT_MODELS]
+    assert args.datasets == ["openacc"] and args.models == cli_evaluate.DEFAULT_MODELS
+    # the README table has the reference IDM: the default finds it in the repository
+    found = cli_evaluate.find_models(args.models)
+    assert any(f.endswith("models/idm.pt") for f in found)
+    assert any(f.endswith("models/kidl.pt") for f in found)
 
 
 def test_unknown_dataset_is_refused(tmp_path):

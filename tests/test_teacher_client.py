@@ -259,3 +259,19 @@ def test_one_writer_per_cache(tmp_path: Path) -> None:
     with CacheWriter(tmp_path / "c.jsonl") as w2:  # free again after close
         w2.append({"key": "b"})
     assert (tmp_path / "c.jsonl").read_text().count("\n") == 2
+
+
+def test_dead_endpoint_fails_fast(tmp_path: Path) -> None:
+    """Nothing listens on the port: the run stops at the first refused connection (it waited
+    through every backoff, about 124 s, before), with a message naming the URL."""
+    import socket
+
+    with socket.socket() as s:  # a free port, closed again: connections are refused
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    cfg = TeacherConfig(base_url=f"http://127.0.0.1:{port}/v1", model="m", samples=2,
+                        concurrency=2, progress=False, fsync=False)
+    t0 = time.monotonic()
+    with pytest.raises(TeacherError, match=f"127.0.0.1:{port}.*cannot connect"):
+        label_scenarios(scen(5), tmp_path / "c.jsonl", cfg)
+    assert time.monotonic() - t0 < 5.0

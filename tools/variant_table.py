@@ -35,6 +35,15 @@ def _wmape(model, votes, sids) -> float:
     return wmape(torch.from_numpy(pred), torch.from_numpy(sel["vacc"].to_numpy(float)))
 
 
+def _wmape_in(model, votes, sids) -> float | None:
+    """WMAPE on the scenarios inside the model's domain (None if none are)."""
+    lo, hi = np.asarray(model.domain.lower), np.asarray(model.domain.upper)
+    x = votes[["v", "s", "dv"]].to_numpy(float)
+    inside = votes[np.all((x >= lo) & (x <= hi), axis=1)]
+    sel = inside[inside["sid"].isin(sids)]
+    return _wmape(model, inside, sids) if len(sel) else None
+
+
 def free_road_speed(model) -> float | None:
     """Speed [m/s] where the free-road acceleration a(v, s_max, 0) crosses zero (None: none)."""
     v = np.linspace(model.domain.v[0], model.domain.v[1], 801)
@@ -46,13 +55,14 @@ def free_road_speed(model) -> float | None:
     return float(v[i] + (v[i + 1] - v[i]) * a[i] / (a[i] - a[i + 1]))
 
 
-def measure(path: Path, v1_votes, uni_votes) -> dict:
+def measure(path: Path, v1_votes, uni_votes, wide_votes) -> dict:
     model = load_model(path)
     md = model.card.metadata
     cfg = (md.get("training") or {}).get("config") or {}
     seed, shares = int(cfg.get("seed", 0)), cfg.get("split", [0.8, 0.1, 0.1])
     _, _, te = split_scenarios(v1_votes["sid"].to_numpy(), shares, seed)
     _, _, ute = split_scenarios(uni_votes["sid"].to_numpy(), shares, seed)
+    _, _, wte = split_scenarios(wide_votes["sid"].to_numpy(), shares, seed)
     st = md.get("stability") or {}
     dtype = getattr(torch, model.card.dtype)
     v_e = torch.tensor([10.0, 20.0, 30.0], dtype=dtype)
@@ -66,6 +76,7 @@ def measure(path: Path, v1_votes, uni_votes) -> dict:
         "wmape_v1_test": _wmape(model, v1_votes, te),
         "wmape_uniform_test": _wmape(model, uni_votes, ute),
         "wmape_uniform_all": _wmape(model, uni_votes, uni_votes["sid"].unique()),
+        "wmape_wide_test": _wmape_in(model, wide_votes, wte),
         "monotonicity_violation_share": st.get("monotonicity_violation_share"),
         "min_string_margin": st.get("min_string_margin"),
         "string_stable_share": st.get("string_stable_share"),
@@ -84,10 +95,11 @@ def _sets(files: list[str]) -> str:
 
 
 def markdown(rows: list[dict]) -> str:
-    head = ("| model | variant | WMAPE v1 test | WMAPE uniform test | mono violations | "
+    head = ("| model | variant | WMAPE v1 test | WMAPE uniform test | WMAPE wide test | "
+            "mono violations | "
             "min string margin [1/s^2] | string-stable equilibria | free-road speed [m/s] | "
             "s_e at 10/20/30 m/s [m] | verdict |")
-    lines = [head, "|" + "---|" * 10]
+    lines = [head, "|" + "---|" * 11]
     for r in rows:
         mm = r["min_string_margin"]
         verdict = ("monotone" if r["monotonicity_violation_share"] == 0 else "non-monotone") + \
@@ -96,6 +108,7 @@ def markdown(rows: list[dict]) -> str:
         lines.append(
             f"| {r['model']} | {r['variant']} ({_sets(r['label_sets'])}) | "
             f"{r['wmape_v1_test']:.3f} | {r['wmape_uniform_test']:.3f} | "
+            f"{'-' if r['wmape_wide_test'] is None else format(r['wmape_wide_test'], '.3f')} | "
             f"{100 * r['monotonicity_violation_share']:.2f}% | "
             f"{'n/a' if mm is None else f'{mm:+.4f}'} | "
             f"{100 * (r['string_stable_share'] or 0):.0f}% | "
@@ -114,7 +127,8 @@ def main() -> None:
                              ("kidl-basic", "kidl-random", "kidl-consist", "kidl-mono", "kidl")]
     v1 = _votes(default_label_path("normal"))
     uni = _votes(default_label_path("uniform"))
-    rows = [measure(p, v1, uni) for p in models if p.exists()]
+    wide = _votes(default_label_path("wide"))
+    rows = [measure(p, v1, uni, wide) for p in models if p.exists()]
     print(markdown(rows))
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)

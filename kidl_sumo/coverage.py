@@ -236,18 +236,21 @@ class InputHistogram:
         for ax, name, (a, b) in zip(axes, ("s_dv", "v_dv"), (("s", "dv"), ("v", "dv"))):
             ea, eb = self.bins[a], self.bins[b]
             counts = getattr(self, name).astype(float)
+            if coverage is not None:
+                cov = getattr(coverage, name) >= coverage.min_count
+                ax.pcolormesh(eb, ea, np.where(cov, 1.0, np.nan), cmap="Greys", vmin=0,
+                              vmax=4, shading="flat")
             if counts.max() > 0:
                 mesh = ax.pcolormesh(eb, ea, np.where(counts > 0, counts, np.nan),
                                      norm=LogNorm(vmin=1, vmax=counts.max()), cmap="viridis",
                                      shading="flat")
                 fig.colorbar(mesh, ax=ax, label="model inputs per cell")
             if coverage is not None:
-                cov = getattr(coverage, name) >= coverage.min_count
-                ax.add_collection(LineCollection(_outline(cov, ea, eb), colors="tab:red",
-                                                 linewidths=1.0))
+                ax.add_collection(LineCollection(_outline((counts > 0) & ~cov, ea, eb),
+                                                 colors="tab:red", linewidths=1.2))
             ax.set_xlabel("approach rate dv = v - v_leader [m/s]")
             ax.set_ylabel("net gap s [m]" if a == "s" else "speed v [m/s]")
-            ax.set_title(f"({a}, {b}); red: outline of the cells with labels")
+            ax.set_title(f"({a}, {b}): grey = labels; red = inputs where no label is")
         head = title + ": " if title else ""
         fig.suptitle(f"{head}{self.n:,} model inputs; "
                      + ("no label coverage in the card" if share is None else

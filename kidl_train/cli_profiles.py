@@ -5,7 +5,8 @@ import argparse
 import json
 from pathlib import Path
 
-from .profiles import DEFAULT_PROFILE_MODELS, ProfileReportConfig, write_profile_report
+from .profiles import (DEFAULT_PROFILE_MODELS, ProfileReportConfig, strict_json,
+                       write_profile_report)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -27,8 +28,8 @@ def _profiles(args: argparse.Namespace) -> int:
                                                       replay=not args.no_replay,
                                                       seed=args.seed,
                                                       progress=not args.no_progress))
-    print(json.dumps({k: v for k, v in result.items() if k != "ordering_exceptions"},
-                     indent=2, default=float))
+    print(json.dumps(strict_json({k: v for k, v in result.items()
+                                  if k != "ordering_exceptions"}), indent=2, allow_nan=False))
     n = len(result["ordering_exceptions"])
     print(f"ordering cautious > normal > aggressive: "
           f"{'holds everywhere' if n == 0 else f'{n} exceptions (see profiles.md)'}")

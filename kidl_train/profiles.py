@@ -91,6 +91,20 @@ def ordering_exceptions(curves: list[ProfileCurves], tolerance: float = ORDER_TO
     return out
 
 
+def strict_json(obj: Any) -> Any:
+    """``obj`` with numpy scalars as Python numbers and non-finite floats as None (a free-road
+    speed of ``inf``, above the speed domain, is written as null)."""
+    if isinstance(obj, dict):
+        return {str(k): strict_json(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [strict_json(v) for v in obj]
+    if isinstance(obj, (np.floating, np.integer)):
+        obj = obj.item()
+    if isinstance(obj, float) and not np.isfinite(obj):
+        return None
+    return obj
+
+
 @dataclass
 class ProfileReportConfig:
     models: dict[str, Path] = field(default_factory=lambda: {
@@ -213,5 +227,6 @@ def write_profile_report(cfg: ProfileReportConfig) -> dict[str, Any]:
                 for p in PROFILE_ORDER) + f" | {best[best['dataset'] == data]['profile'].iloc[0]} |")
         result["best_fit"] = dict(zip(best["dataset"], best["profile"]))
     (cfg.out / "profiles.md").write_text("\n".join(lines) + "\n")
-    (cfg.out / "profiles.json").write_text(json.dumps(result, indent=2, default=float))
+    (cfg.out / "profiles.json").write_text(json.dumps(strict_json(result), indent=2,
+                                                      allow_nan=False))
     return result

@@ -132,10 +132,11 @@ def _standing_queue(tmp_path, model, failsafe: str) -> dict:
 
 
 def test_kinematic_failsafe_stops_before_a_standing_queue(tmp_path):
-    """Out of its domain (dv clamped to 5 m/s) kidl.pt brakes too late; the kinematic
-    failsafe brakes where the closing rate leaves the domain, and only there."""
+    """Out of its domain (dv clamped to 5 m/s) a paper-domain model brakes too late; the
+    kinematic failsafe brakes where the closing rate leaves the domain, and only there.
+    (tests/data/kidl_paper_domain.pt: the kidl.pt shipped before the wide-domain models.)"""
     from conftest import ROOT
-    model = ROOT / "models" / "kidl.pt"
+    model = ROOT / "tests" / "data" / "kidl_paper_domain.pt"
     alone = _standing_queue(tmp_path, model, "none")
     safe = _standing_queue(tmp_path, model, "kinematic")
     assert alone["collisions"] == 1 and alone["clamped_inputs"] > 0

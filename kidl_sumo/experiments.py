@@ -27,7 +27,7 @@ from .stringtest import STRING_TOLERANCE, leader_speed_profile, string_verdict
 log = logging.getLogger(__name__)
 
 NETWORKS = Path(__file__).resolve().parents[1] / "networks"
-PLATOON_NET = NETWORKS / "straight_12km.net.xml"
+PLATOON_NET = NETWORKS / "straight_20km.net.xml"
 PLATOON_EDGE = "road"
 VEHICLE_LENGTH = 5.0
 """Length of every experiment vehicle [m]."""

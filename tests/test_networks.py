@@ -98,7 +98,8 @@ def test_us101_segment() -> None:
 def test_build_reproduces_committed_networks(tmp_path: Path) -> None:
     bn = _load_builder()
     built = bn.build_all(tmp_path)
-    assert set(built) == {"ring_230", "ring_1000", "straight_12km", "i80", "us101"}
+    assert set(built) == {"ring_230", "ring_1000", "straight_12km", "straight_20km", "i80",
+                          "us101"}
     for name in built:
         new, old = _net(name, tmp_path), _net(name)
         got = {e.getID(): (e.getLaneNumber(), round(e.getLength(), 2))

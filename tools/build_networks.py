@@ -14,7 +14,9 @@ Networks (lengths in metres, speeds in m/s):
 * ``ring_230``  - single-lane ring, 230.0 m loop (Sugiyama et al. 2008, 22 vehicles), 8 arc edges
   ``ring_230_0`` .. ``ring_230_7``.
 * ``ring_1000`` - single-lane ring, 1000.0 m loop, 8 arc edges (longer-wave studies).
-* ``straight_12km`` - single-lane straight road, 12,000 m, speed limit 40 m/s (platoon tests).
+* ``straight_12km`` - single-lane straight road, 12,000 m, speed limit 40 m/s (runtime tests).
+* ``straight_20km`` - the same, 20,000 m (platoon tests: 100 cautious vehicles at 30 m/s
+  stand 98 m apart, 13.2 km of road with the 100 s run).
 * ``i80`` - I-80 Emeryville (NGSIM) approximation: 500 m study segment, 6 lanes (leftmost HOV,
   ``allow="hov bus emergency authority"``), Powell Street on-ramp joining a 200 m
   acceleration lane; 200 m upstream and downstream edges for insertion and exit.
@@ -288,6 +290,7 @@ BUILDERS = {
     "ring_230": lambda d: build_ring("ring_230", 230.0, d),
     "ring_1000": lambda d: build_ring("ring_1000", 1000.0, d),
     "straight_12km": lambda d: build_plain(straight("straight_12km", 12000.0, 40.0), d),
+    "straight_20km": lambda d: build_plain(straight("straight_20km", 20000.0, 40.0), d),
     "i80": lambda d: build_plain(i80(), d),
     "us101": lambda d: build_plain(us101(), d),
 }

@@ -30,10 +30,15 @@ def main() -> None:
     cov = Coverage.from_metadata(load_model(args.model).card.metadata)
     hist = InputHistogram(cov.bins if cov else DEFAULT_BINS)
     inner = controller.model_inputs
+    free = {"rows": 0, "uncovered": 0}  # free-road rows (no leader: s = domain top, dv = 0)
 
     def recording(model, v, gap, v_leader):  # noqa: ANN001, ANN202 (same signature)
         x = inner(model, v, gap, v_leader)
         hist.add(x)
+        is_free = (x[:, 1] == model.domain.s[1]) & (x[:, 2] == 0.0)
+        free["rows"] += int(is_free.sum())
+        if cov is not None and is_free.any():
+            free["uncovered"] += int((~cov.covered(x[is_free])).sum())
         return x
 
     controller.model_inputs = recording
@@ -45,7 +50,8 @@ def main() -> None:
                     title=f"{args.model.name} on {args.sumocfg.name}, {args.end:g} s")
     info = {"model": str(args.model), "scenario": str(args.sumocfg), "end": args.end,
             "failsafe": args.failsafe, "collisions": summary.get("collisions"),
-            "clamped_inputs": summary.get("clamped_inputs"), **hist.summary(cov)}
+            "clamped_inputs": summary.get("clamped_inputs"), "free_road_rows": free["rows"],
+            "free_road_rows_outside_coverage": free["uncovered"], **hist.summary(cov)}
     (args.out / "model_inputs.json").write_text(json.dumps(info, indent=1, allow_nan=False))
     print(f"{hist.n:,} model inputs, {100 * (hist.share_outside(cov) or 0):.2f}% outside the "
           f"label coverage; wrote {png}")

@@ -46,4 +46,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # ``python -m kidl_train.cli`` runs this file as __main__, a second copy of the module:
+    # the subcommands raise kidl_train.cli.UserError, so run the imported module's main
+    from kidl_train.cli import main as _main
+
+    sys.exit(_main())

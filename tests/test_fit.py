@@ -275,3 +275,22 @@ def test_cli_fit_several_label_sets(tmp_path: Path, capsys: pytest.CaptureFixtur
     rc = main(["fit", "--labels", str(a), "--weight", "1", "--weight", "2", "--out",
                str(tmp_path / "n.pt"), "--config", str(cfg), "--no-progress"])
     assert rc == 2 and "--weight" in capsys.readouterr().err
+
+
+def test_python_m_cli_reports_user_errors_in_one_line(tmp_path: Path) -> None:
+    """``python -m kidl_train.cli`` (a second copy of the module as __main__) still turns a
+    user error into one line and exit code 2, not a traceback."""
+    import subprocess
+    import sys
+
+    from kidl_train.paths import repo_root
+
+    lab = tmp_path / "a.jsonl.gz"
+    far = synthetic_samples(20, seed=5)
+    far["dv"] = 12.0
+    _write_recorded(lab, far)
+    r = subprocess.run([sys.executable, "-m", "kidl_train.cli", "fit", "--labels", str(lab),
+                        "--out", str(tmp_path / "m.pt"), "--no-progress"],
+                       capture_output=True, text=True, cwd=repo_root(), timeout=120)
+    assert r.returncode == 2, r.stderr
+    assert "Traceback" not in r.stderr and "outside the fit domain" in r.stderr

@@ -24,7 +24,10 @@ for t in "${targets[@]}"; do
     stability)
       for m in kidl kidl-mono kidl-consist kidl-random kidl-basic kidl-cautious kidl-aggressive; do
         [ -f "models/$m.pt" ] && $KT stability "models/$m.pt" --out reports/stability
-      done ;;
+      done
+      python -c 'import json, pathlib; from kidl_train.stability_plots import plot_margins_overlay
+d = pathlib.Path("reports/stability"); names = ["kidl", "kidl-mono", "kidl-consist", "kidl-random", "kidl-basic", "kidl-cautious", "kidl-aggressive"]
+print(plot_margins_overlay({n: json.loads((d / f"{n}_stability.json").read_text()) for n in names if (d / f"{n}_stability.json").exists()}, d / "margins_all.png"))' ;;
     *) echo "unknown target $t" >&2; exit 2 ;;
   esac
 done

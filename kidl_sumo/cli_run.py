@@ -115,6 +115,8 @@ def _inspect(args: argparse.Namespace) -> int:
         print(dumps_strict(card.metadata, indent=2))
     else:
         print("\n".join(card.summary_lines()))
+        from kidl_sumo.coverage import coverage_lines  # the label coverage (issue 10)
+        print("\n".join(coverage_lines(card.metadata)))
     if args.check:
         load_model(args.model, trust_model=args.trust_model)
         print("check:         contract OK (graph allowlist"

@@ -64,7 +64,8 @@ class EvalConfig:
     mlp: MLPConfig = MLPConfig()
     pidl: PIDLConfig = PIDLConfig()
     threads: int = 1  # torch threads
-    shared_root: str | None = None  # parent of data/ (default: $KIDL_SHARED_DIR or ../shared)
+    progress: bool = True  # progress bars (shown on a terminal only)
+    data_root: str | None = None  # folder of the trajectory files (default data/trajectories)
 
     def seeded(self) -> "EvalConfig":
         """The config with ``seed`` pushed into split, IDM and network settings."""
@@ -144,7 +145,7 @@ def _test_model(driver: Driver, tests: dict[str, PairBatch], train_data: str, mo
 
 def load_datasets(cfg: EvalConfig) -> tuple[dict[str, dict[str, list[Pair]]], dict[str, Any]]:
     """Load, window and split every dataset of ``cfg``; returns splits and loader reports."""
-    root = Path(cfg.shared_root) if cfg.shared_root else None
+    root = Path(cfg.data_root) if cfg.data_root else None
     out, info = {}, {}
     for d in cfg.datasets:
         pairs, report = load_shared(d, criteria=cfg.criteria, root=root)
@@ -189,7 +190,8 @@ def run_evaluation(cfg: EvalConfig, out_dir: str | Path) -> EvalResult:
     rows: list[dict] = []
     per_pair: list[pd.DataFrame] = []
     fits: dict[str, dict[str, Any]] = {}
-    for d in tqdm(cfg.datasets, desc="baselines (per train set)", disable=None):
+    quiet = None if cfg.progress else True  # None: tqdm shows bars on a terminal only
+    for d in tqdm(cfg.datasets, desc="baselines (per train set)", disable=quiet):
         tr, va = batches[d]["train"], batches[d]["val"]
         fits[d] = {}
         log.info("training baselines on %s (%d train, %d val pairs)", d, len(tr), len(va))
@@ -223,7 +225,7 @@ def run_evaluation(cfg: EvalConfig, out_dir: str | Path) -> EvalResult:
             rows += r
             per_pair += pp
     kidl_info = {}
-    for f in cfg.models:
+    for f in tqdm(cfg.models, desc="models (replay on every test set)", disable=quiet):
         path = Path(f)
         model = load_model(path)
         name, train_label = model_label(path, model)

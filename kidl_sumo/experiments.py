@@ -5,7 +5,6 @@ through :func:`kidl_sumo.runner.run_scenario` and analyse the FCD.
 """
 from __future__ import annotations
 
-import json
 import logging
 import math
 import shutil
@@ -18,6 +17,7 @@ import numpy as np
 import pandas as pd
 
 from .equilibrium import equilibria
+from .files import write_json_atomic
 from .plots import agg_pyplot
 from .errors import UserInputError
 from .model import CarFollowingModel, load_model
@@ -28,7 +28,7 @@ from .stringtest import STRING_TOLERANCE, leader_speed_profile, string_verdict
 log = logging.getLogger(__name__)
 
 NETWORKS = Path(__file__).resolve().parents[1] / "networks"
-PLATOON_NET = NETWORKS / "straight_12km.net.xml"
+PLATOON_NET = NETWORKS / "straight_20km.net.xml"
 PLATOON_EDGE = "road"
 VEHICLE_LENGTH = 5.0
 """Length of every experiment vehicle [m]."""
@@ -81,6 +81,7 @@ class PlatoonConfig:
     seed: int = 42
     plots: bool = True
     keep_runs: bool = False  # keep each v_e's route, sumocfg, summary.json and norms.npz
+    progress: bool = False  # a tqdm bar over the speeds, on stderr
 
 
 def write_platoon_scenario(folder: Path, model_path: Path, v_e: float, s_e: float,
@@ -124,7 +125,13 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
     cfg.out.mkdir(parents=True, exist_ok=True)
     results: list[dict[str, Any]] = []
     eqs = equilibria(model, np.asarray(cfg.speeds, dtype=float))
-    for v_e, eq in zip(cfg.speeds, eqs):
+    items: Any = list(zip(cfg.speeds, eqs))
+    if cfg.progress:
+        from tqdm import tqdm
+        items = tqdm(items, unit="v_e", desc=f"platoon {model.name}")
+    for v_e, eq in items:
+        if cfg.progress:
+            items.set_postfix_str(f"v_e {v_e:g} m/s")
         row: dict[str, Any] = {"model": model.name, "v_e": v_e}
         margin, source = theoretical_margin(model, v_e)
         row.update({"s_e": eq.s, "margin": margin, "margin_source": source,
@@ -142,7 +149,9 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
         folder = cfg.out / f"v{v_e:g}"
         work = folder if cfg.keep_runs else Path(tempfile.mkdtemp(prefix="kidl-platoon-"))
         scen = write_platoon_scenario(work, model_path, v_e, eq.s, cfg.vehicles, cfg.duration)
+        # the model path is the user's choice (--model), not a scenario's: pass it as such
         summary = run_scenario(RunConfig(sumocfg=scen, out=work, seed=cfg.seed, plots=False,
+                                         model=model_path,
                                          scripted={"p000": leader_speed_profile(v_e)}))
         t, speeds = platoon_speeds(read_fcd(work), cfg.vehicles)
         verdict = string_verdict(speeds, v_e, cfg.tolerance)
@@ -170,7 +179,7 @@ def run_platoon(cfg: PlatoonConfig) -> list[dict[str, Any]]:
                  row["max_difference"], margin)
     pd.DataFrame(results).drop(columns=["norms"], errors="ignore").to_csv(
         cfg.out / "results.csv", index=False)
-    (cfg.out / "results.json").write_text(json.dumps(results, indent=2, default=float))
+    write_json_atomic(cfg.out / "results.json", results, indent=2, default=float)
     if cfg.plots:
         verdict_figure(results, model.name, cfg.out / "verdicts.png")
     return results
@@ -261,6 +270,7 @@ class RingConfig:
     warmup: float = 60.0  # [s] excluded from stop-and-go detection
     seed: int = 42
     extra: dict[str, Any] = field(default_factory=dict)
+    progress: bool = True  # the run's tqdm bar (simulated seconds), on stderr
 
 
 STOP_SPEED = 0.5
@@ -328,13 +338,14 @@ def run_ring(cfg: RingConfig) -> dict[str, Any]:
     v_start = float(speeds[ok].max()) if ok.any() else 0.0
     scen = write_ring_scenario(cfg.out, model_path, net, cfg.vehicles, cfg.perturbation,
                                v_start, cfg.duration)
-    summary = run_scenario(RunConfig(sumocfg=scen, out=cfg.out, seed=cfg.seed, progress=True))
+    summary = run_scenario(RunConfig(sumocfg=scen, out=cfg.out, seed=cfg.seed,
+                                     progress=cfg.progress, model=model_path))
     metrics, per_t = ring_metrics(read_fcd(cfg.out), cfg.warmup)
     result = {"model": model.name, "vehicles": cfg.vehicles, "ring_length": total,
               "gap_at_rest_spacing": gap, "start_speed": v_start,
               "perturbation": cfg.perturbation, **metrics,
               "collisions": summary["collisions"], "min_gap": summary["min_gap"]}
-    (cfg.out / "ring_result.json").write_text(json.dumps(result, indent=2))
+    write_json_atomic(cfg.out / "ring_result.json", result, indent=2)
     plt = agg_pyplot()
     fig, ax = plt.subplots(figsize=(8, 3.5), dpi=110)
     ax.plot(per_t.index, per_t["std"], label="speed std across vehicles")

@@ -311,6 +311,15 @@ def _tidy_fcd(table):
     return table.select(order + [c for c in table.column_names if c not in order])
 
 
+def clear_parts(folder: Path) -> None:
+    """Remove a previous run's parts (and leftovers) from ``folder``: a run folder holds one
+    run, so a re-run into it never mixes old parts with new ones."""
+    for pattern in ("part-*.parquet", ".part-*.parquet.tmp", "fcd.csv"):
+        for old in Path(folder).glob(pattern):
+            with _quiet():
+                old.unlink()
+
+
 def write_part(folder: Path, index: int, table) -> Path:
     """Write one closed Parquet part (temporary name, fsync, rename): readers see whole
     parts only."""
@@ -340,6 +349,8 @@ class FcdParts:
                  part_seconds: float = PART_SECONDS, part_bytes: int = PART_BYTES,
                  x_offsets: dict[str, float] | None = None) -> None:
         self.folder = Path(folder)
+        self.folder.mkdir(parents=True, exist_ok=True)
+        clear_parts(self.folder)
         self.x_offsets = x_offsets if x_offsets is not None else {}
         """vehicle -> its route position at departure [m], filled by the runner; rows are
         converted only up to :meth:`mark_ready` so every vehicle's entry is there."""
@@ -468,6 +479,8 @@ class FcdParquet:
 
     def __init__(self, path: Path, period: float | None) -> None:
         self.path = Path(path)
+        with _quiet():
+            self.path.unlink()
         self.sumo_args = fcd_sumo_args(self.path, period)
         self.rows = 0
         self.parts = 0
@@ -496,6 +509,7 @@ class PartWriter:
                  part_seconds: float = PART_SECONDS) -> None:
         self.folder = Path(folder)
         self.folder.mkdir(parents=True, exist_ok=True)
+        clear_parts(self.folder)
         self.part_rows = part_rows
         self.part_seconds = part_seconds
         self.parts = 0

@@ -32,7 +32,7 @@ from typing import Any, Callable, Iterator, Sequence
 
 from .errors import UserInputError
 from .outputs import (FCD_FORMATS, FcdParquet, FcdParts, MutedStderr, PartWriter, RunOutputs,
-                      SpeedStats, SummaryFile, SumoLog, has_option, prepare_run_folder, route_sumo_outputs,
+                      SpeedStats, SummaryFile, SumoLog, clear_parts, has_option, prepare_run_folder, route_sumo_outputs,
                       sumocfg_outputs)
 from .scenario import check_sumocfg
 
@@ -145,6 +145,10 @@ def open_outputs(cfg: RunConfig, out: Path | None) -> tuple[RunOutputs, list[str
         args += ["--precision", str(FCD_PRECISION)]
     if out is None:
         return outputs, args
+    for stale in ("time_space.png", "fcd.parquet"):  # a previous run's, in this folder
+        (out / stale).unlink(missing_ok=True)
+    if cfg.fcd_format == "parquet" or not cfg.write_fcd:
+        clear_parts(out / "fcd")
     own = outputs.sumo_outputs  # the .sumocfg's and the command line's outputs
     if not (has_option(args, "--log", "-l", "--message-log") or "log" in own
             or "message-log" in own):

@@ -188,3 +188,13 @@ def test_time_space_plot_memory_is_flat(tmp_path):
         rss[name] = int(proc.stdout.strip()) / 1024  # [MB]
     extra_data_mb = (sizes["large"] - sizes["small"]) * 40 / 1e6  # ~40 bytes a row in memory
     assert rss["large"] - rss["small"] < 0.25 * extra_data_mb, rss
+
+
+def test_a_rerun_into_the_same_folder_never_mixes_parts(tmp_path):
+    first = PartWriter(tmp_path / "steps", part_rows=1, part_seconds=3600)
+    for k in range(3):
+        first.add({"time": [0.1 * k], "id": ["old"]})
+    second = PartWriter(tmp_path / "steps", part_rows=1, part_seconds=3600)
+    second.add({"time": [0.0], "id": ["new"]})
+    second.close()
+    assert read_parts(tmp_path / "steps")["id"].tolist() == ["new"]

@@ -181,7 +181,7 @@ def _attach(sim, cfg: RunConfig, model):
                   failsafe=cfg.failsafe, kidl_vtypes=cfg.kidl_vtypes,
                   base_dir=Path(cfg.sumocfg).resolve().parent, trust_model=cfg.trust_model,
                   record=True, listener=False,
-                  color="model" if cfg.gui else None)
+                  color="model" if cfg.gui else None, torch_threads=cfg.torch_threads)
 
 
 class _Traffic:

@@ -114,12 +114,20 @@ def load_override_model(path: Path, trust: bool):
     return load_model(path)
 
 
+_SHA_CACHE: dict[str, str] = {}
+
+
 def _sha256(path: Path) -> str:
+    """First 16 hex digits of the file's SHA-256 (cached per path for the summary refreshes)."""
+    key = str(path)
+    if key in _SHA_CACHE:
+        return _SHA_CACHE[key]
     h = hashlib.sha256()
     with open(path, "rb") as fh:
         for chunk in iter(lambda: fh.read(1 << 20), b""):
             h.update(chunk)
-    return h.hexdigest()[:16]
+    _SHA_CACHE[key] = h.hexdigest()[:16]
+    return _SHA_CACHE[key]
 
 
 @contextlib.contextmanager
@@ -357,7 +365,8 @@ def _closing(muted) -> Iterator[None]:
 
 
 def _plugin_summary(plugin) -> dict[str, Any]:
-    models = plugin.models
+    models = {t: {**m, "sha256": _sha256(Path(m["path"])) if m.get("path") else None}
+              for t, m in plugin.models.items()}
     stats = plugin.stats.as_dict()
     return {**stats, "models": models,
             # the names earlier summaries used

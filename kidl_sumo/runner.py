@@ -77,6 +77,9 @@ class RunConfig:
     write_steps: bool = True  # kidl_steps/ (the plugin's per-step rows)
     summary_refresh_seconds: float = 5.0  # [s wall clock]
     part_seconds: float = 5.0  # a closed FCD / kidl_steps part at least this often [s wall]
+    handle_sigterm: bool = True
+    """SIGTERM ends the run like Ctrl-C (status interrupted, outputs closed) while it runs in
+    the main thread; a pool worker whose parent kills it with SIGTERM may turn this off."""
     scripted: dict[str, Callable[[float], float]] = field(default_factory=dict)
     """Vehicles driven by a speed profile: id -> speed [m/s] at time t [s] (e.g. a platoon
     leader's disturbance)."""
@@ -131,9 +134,9 @@ def _sha256(path: Path) -> str:
 
 
 @contextlib.contextmanager
-def sigterm_as_interrupt() -> Iterator[None]:
+def sigterm_as_interrupt(enabled: bool = True) -> Iterator[None]:
     """While inside, SIGTERM raises :class:`Terminated` in the main thread (like Ctrl-C)."""
-    if threading.current_thread() is not threading.main_thread():
+    if not enabled or threading.current_thread() is not threading.main_thread():
         yield
         return
     def handler(signum, frame):  # noqa: ANN001
@@ -302,7 +305,7 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None,
     # SUMO's calls (start, steps); errors still reach the one-line message
     muted = (MutedStderr() if outputs.sumo_log is not None and cfg.backend == "libsumo"
              and not cfg.gui else contextlib.nullcontext())
-    with sigterm_as_interrupt(), _closing(muted):
+    with sigterm_as_interrupt(cfg.handle_sigterm), _closing(muted):
         try:
             summary.write(status="running")
             from .sumo import SumoSession

@@ -54,9 +54,10 @@ FREEWAY_KIDL_TYPE_ATTRS = (f'length="{VEH_LENGTH:g}" minGap="{MIN_GAP:g}" '
                            f'carFollowModel="Krauss" sigma="0" tau="1" speedFactor="1" '
                            f'speedDev="0"')
 """KIDL vTypes on the freeways: SUMO's model is Krauss (sigma 0, tau 1 s), whose safe speed is a
-pure collision bound, so the ``sumo-safe`` failsafe (set by a ``kidl.failsafe`` param) steps in
-only when a command is unsafe (measured on US-101: 0.7 % of vehicle-steps), not whenever IDM
-would drive slower (32 % with an IDM vType)."""
+pure collision bound: where the runtime lets SUMO's safe speed back a KIDL vehicle up (merge
+edges, lane ends, the ``sumo-safe`` failsafe) it steps in only when a command is unsafe, not
+whenever IDM would drive slower. The freeway types carry no ``kidl.failsafe`` param: the
+whole-domain models drive them alone (failsafe ``none``)."""
 
 
 def idm_type_attrs(speed_dev: float) -> str:
@@ -71,16 +72,13 @@ def kidl_type(tid: str, model: str = "default", vclass: str = "passenger",
               freeway: bool = False) -> str:
     """A KIDL vType element driven by ``model`` (see the runtime's model-name rules).
 
-    ``freeway``: Krauss as SUMO's model and the ``sumo-safe`` failsafe (lane changes and merges
-    with SUMO's own drivers need a safety net a car-following model alone does not give)."""
+    ``freeway``: Krauss (sigma 0) as SUMO's model of the vType (the runtime's backstop at merge
+    edges and lane ends), no failsafe param: the model drives alone (failsafe ``none``)."""
     prob = f' probability="{probability:g}"' if probability is not None else ""
     attrs = FREEWAY_KIDL_TYPE_ATTRS if freeway else KIDL_TYPE_ATTRS
-    failsafe = ('            <param key="kidl.failsafe" value="sumo-safe"/>\n'
-                if freeway else "")
     return (f'        <vType id="{tid}" vClass="{vclass}" {attrs} color="{color}"'
             f'{prob}>\n'
             f'            <param key="kidl.model" value="{model}"/>\n'
-            f'{failsafe}'
             f'        </vType>')
 
 

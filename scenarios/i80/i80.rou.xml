@@ -4,14 +4,12 @@
     <vTypeDistribution id="mix">
         <vType id="kidl" vClass="passenger" length="5" minGap="2" maxSpeed="30" accel="2.6" decel="4.5" emergencyDecel="9" carFollowModel="Krauss" sigma="0" tau="1" speedFactor="1" speedDev="0" color="1,0,0" probability="0.25">
             <param key="kidl.model" value="default"/>
-            <param key="kidl.failsafe" value="sumo-safe"/>
         </vType>
         <vType id="idm" vClass="passenger" length="5" minGap="2" maxSpeed="30" accel="1" decel="1.5" emergencyDecel="9" carFollowModel="IDM" tau="1.5" delta="4" speedFactor="1" speedDev="0.1" color="0,0.4,1" probability="0.75"/>
     </vTypeDistribution>
     <vTypeDistribution id="mix_hov">
         <vType id="kidl_hov" vClass="hov" length="5" minGap="2" maxSpeed="30" accel="2.6" decel="4.5" emergencyDecel="9" carFollowModel="Krauss" sigma="0" tau="1" speedFactor="1" speedDev="0" color="1,0,0" probability="0.25">
             <param key="kidl.model" value="default"/>
-            <param key="kidl.failsafe" value="sumo-safe"/>
         </vType>
         <vType id="idm_hov" vClass="hov" length="5" minGap="2" maxSpeed="30" accel="1" decel="1.5" emergencyDecel="9" carFollowModel="IDM" tau="1.5" delta="4" speedFactor="1" speedDev="0.1" color="0,0.4,1" probability="0.75"/>
     </vTypeDistribution>

@@ -4,29 +4,23 @@
     <vTypeDistribution id="mix">
         <vType id="kidl_cautious" vClass="passenger" length="5" minGap="2" maxSpeed="30" accel="2.6" decel="4.5" emergencyDecel="9" carFollowModel="Krauss" sigma="0" tau="1" speedFactor="1" speedDev="0" color="0,0.8,0" probability="0.333333">
             <param key="kidl.model" value="kidl-cautious"/>
-            <param key="kidl.failsafe" value="sumo-safe"/>
         </vType>
         <vType id="kidl_normal" vClass="passenger" length="5" minGap="2" maxSpeed="30" accel="2.6" decel="4.5" emergencyDecel="9" carFollowModel="Krauss" sigma="0" tau="1" speedFactor="1" speedDev="0" color="1,0,0" probability="0.333333">
             <param key="kidl.model" value="kidl"/>
-            <param key="kidl.failsafe" value="sumo-safe"/>
         </vType>
         <vType id="kidl_aggressive" vClass="passenger" length="5" minGap="2" maxSpeed="30" accel="2.6" decel="4.5" emergencyDecel="9" carFollowModel="Krauss" sigma="0" tau="1" speedFactor="1" speedDev="0" color="1,0,1" probability="0.333333">
             <param key="kidl.model" value="kidl-aggressive"/>
-            <param key="kidl.failsafe" value="sumo-safe"/>
         </vType>
     </vTypeDistribution>
     <vTypeDistribution id="mix_hov">
         <vType id="kidl_cautious_hov" vClass="hov" length="5" minGap="2" maxSpeed="30" accel="2.6" decel="4.5" emergencyDecel="9" carFollowModel="Krauss" sigma="0" tau="1" speedFactor="1" speedDev="0" color="0,0.8,0" probability="0.333333">
             <param key="kidl.model" value="kidl-cautious"/>
-            <param key="kidl.failsafe" value="sumo-safe"/>
         </vType>
         <vType id="kidl_normal_hov" vClass="hov" length="5" minGap="2" maxSpeed="30" accel="2.6" decel="4.5" emergencyDecel="9" carFollowModel="Krauss" sigma="0" tau="1" speedFactor="1" speedDev="0" color="1,0,0" probability="0.333333">
             <param key="kidl.model" value="kidl"/>
-            <param key="kidl.failsafe" value="sumo-safe"/>
         </vType>
         <vType id="kidl_aggressive_hov" vClass="hov" length="5" minGap="2" maxSpeed="30" accel="2.6" decel="4.5" emergencyDecel="9" carFollowModel="Krauss" sigma="0" tau="1" speedFactor="1" speedDev="0" color="1,0,1" probability="0.333333">
             <param key="kidl.model" value="kidl-aggressive"/>
-            <param key="kidl.failsafe" value="sumo-safe"/>
         </vType>
     </vTypeDistribution>
     <route id="main" edges="i80_up i80_merge i80_main i80_down"/>

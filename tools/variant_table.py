@@ -3,7 +3,8 @@
 
 For each model file: WMAPE against the voted labels of the v1 test split (the split the model
 was trained with: seed and shares from its card), WMAPE on the uniform coverage set (its own
-test split, and all 500 scenarios), the stability verdict from the card, the free-road speed
+test split, and all 500 scenarios), on the wide set's test split (scenarios inside the model's
+domain), the stability verdict from the card, the free-road speed
 (``a(v, s_max, 0) = 0``) and equilibrium gaps at 10/20/30 m/s. Prints a markdown table and
 writes it as JSON when ``--json`` is given.
 """

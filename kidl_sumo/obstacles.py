@@ -8,9 +8,13 @@ KIDL vehicle must stop for is therefore given to it as a leader (DESIGN: "obstac
 * the stop line of a link where it must yield: a minor, permissive-green, equal, off-blinking,
   all-way-stop or zipper link that SUMO reports as not open; a stop sign also until the
   vehicle has come to a full stop there;
-* the end of a lane its route must leave, seen from as far as it needs to stop.
+* the end of a lane its route must leave, seen from as far as it needs to stop;
+* on merge edges, a car ahead on the adjacent lane whose blinker says it wants into this lane
+  (merge courtesy, :func:`makes_room`), and for a car that signals a change itself, the
+  leader on the target lane (it slows into the merge).
 
-Each is a *standing* leader (speed 0) at that distance. :func:`nearest` keeps, per vehicle,
+Stop lines and lane ends are *standing* leaders (speed 0) at that distance; a merging car is a
+leader with its own speed. :func:`nearest` keeps, per vehicle,
 the closest of the real leader and these. SUMO reads live in :mod:`kidl_sumo.sumo`; the
 per-step assembly in :mod:`kidl_sumo.plugin`.
 """
@@ -20,9 +24,9 @@ import math
 
 import numpy as np
 
-NONE, LEADER, RED_LIGHT, YELLOW, YIELD, LANE_END = range(6)
+NONE, LEADER, RED_LIGHT, YELLOW, YIELD, LANE_END, MERGE = range(7)
 """Obstacle kind codes (index into :data:`KINDS`)."""
-KINDS = ("none", "leader", "red_light", "yellow", "yield", "lane_end")
+KINDS = ("none", "leader", "red_light", "yellow", "yield", "lane_end", "merge")
 """Names of the obstacle kinds, as recorded."""
 
 YELLOW_STOP_DECEL = 4.0
@@ -40,11 +44,23 @@ STOPPED_SPEED = 0.1
 STOP_LINE_REACH = 6.0
 """A stop at most this far before a stop line counts as stopping at it [m]."""
 
+MERGE_RANGE = 60.0
+"""A merging car on the adjacent lane is made room for when it is at most this far ahead [m]
+(its rear to the follower's front, minus the follower's minGap) ..."""
+MERGE_MIN_HEADWAY = 0.5
+"""... at least this time gap ahead at the follower's speed [s] (closer ones go behind it) ..."""
+MERGE_MAX_DECEL_SHARE = 1.0
+"""... and when matching its speed needs at most this share of the follower's comfortable
+deceleration (a car standing at its lane end is not waited for on the through lanes)."""
+
 RED_STATES = frozenset("rRu")
 YELLOW_STATES = frozenset("yY")
-YIELD_IF_CLOSED_STATES = frozenset("gmo=wZ")
-"""Permissive green, minor, off-blinking, equal (right before left), all-way stop, zipper:
-a stop line while SUMO reports the link not open. An approaching foe alone does not make one:
+YIELD_IF_CLOSED_STATES = frozenset("gmo=w")
+"""Permissive green, minor, off-blinking, equal (right before left), all-way stop: a stop line
+while SUMO reports the link not open. Zipper links (``Z``) are not: SUMO's zipper merging lets
+vehicles take turns into links it reports closed, and a stop line there held the cars of the
+merging road (measured on scenarios/motorway: 326 s instead of 17 s through the zipper, half
+of them still queued at 600 s); the safe speed (mode 25 on zipper approaches) decides. An approaching foe alone does not make one:
 waiting on every foe SUMO announces (``hasFoe``) cut arrivals on a signalised grid to 41 % of
 SUMO's (measured); gap acceptance is left to SUMO's safe speed near junctions (the plugin's
 ``junction_safe_speed``)."""
@@ -80,6 +96,16 @@ def link_obstacle(state: str, has_prio: bool, is_open: bool, has_foe: bool, v: f
     if state in YIELD_IF_CLOSED_STATES or (state == "O" and not has_prio):
         return YIELD if not is_open else NONE
     return NONE  # 'G', 'M', 'O' with priority: go
+
+
+def makes_room(v: float, gap: float, v_other: float, decel: float) -> bool:
+    """Whether a follower at ``v`` [m/s] takes a car merging ``gap`` [m] ahead at ``v_other``
+    [m/s] as its leader (see :data:`MERGE_RANGE`), ``decel`` its comfortable deceleration
+    [m/s^2]."""
+    if not (0.0 <= gap <= MERGE_RANGE) or gap < MERGE_MIN_HEADWAY * v:
+        return False
+    closing = max(v - v_other, 0.0)
+    return closing * closing / (2.0 * max(gap, 1e-3)) <= MERGE_MAX_DECEL_SHARE * decel
 
 
 def nearest(gap: np.ndarray, v_leader: np.ndarray, kind: np.ndarray, ob_gap: np.ndarray,

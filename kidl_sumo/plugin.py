@@ -42,13 +42,17 @@ from .errors import UserInputError
 from .model import CarFollowingModel, load_model
 from .scenario import (KIDL_FAILSAFE_PARAM, KIDL_MODEL_PARAM, default_model_path,
                        resolve_model_ref)
-from .sumo import (SPEED_MODE_BACKSTOP, SPEED_MODE_BACKSTOP_SAFE, SumoAdapter)
+from .sumo import (BLINKER_LEFT, BLINKER_RIGHT, SPEED_MODE_BACKSTOP, SPEED_MODE_BACKSTOP_SAFE,
+                   SumoAdapter)
 
 log = logging.getLogger(__name__)
 
 LANE_SPEED_REFRESH_STEPS = 100
 """The per-(lane, vType) speed limits are read again after this many steps (variable speed
 signs, TraCI ``lane.setMaxSpeed``)."""
+MERGE_FOLLOW_TARGET = True
+"""Merge courtesy: a car signalling a change off a lane it must leave also follows the leader
+on its target lane."""
 ALL = "all"
 """``kidl_vtypes`` entry: every vType is KIDL."""
 NO_KIDL = "none"
@@ -153,7 +157,8 @@ class KidlPlugin:
                  base_dir: Path | None, trust_model: bool, record: bool,
                  color: str | None, torch_threads: int | None = 1,
                  speed_mode: int | None = None, junction_safe_speed: bool = True,
-                 lane_change_speeds: bool = False) -> None:
+                 lane_change_speeds: bool = False, merge_courtesy: bool = False,
+                 model_roots: Sequence[Path] = ()) -> None:
         if color is not None and color not in COLOR_MODES:
             raise UserInputError(None, f"color must be one of {COLOR_MODES}, got {color!r}")
         self.sim = sim
@@ -166,6 +171,7 @@ class KidlPlugin:
         self.lane_change_speeds = lane_change_speeds
         self._trust = trust_model
         self._base_dir = Path(base_dir) if base_dir is not None else Path.cwd()
+        self._model_roots = tuple(Path(r) for r in model_roots)
         self._forced_failsafe = (Failsafe.parse(failsafe.value if isinstance(failsafe, Failsafe)
                                                 else failsafe) if failsafe is not None else None)
         self._selector = _parse_selector(kidl_vtypes)
@@ -195,6 +201,7 @@ class KidlPlugin:
         self.lane_end_zone = sim.lane_end_zone()
         self.merge_lanes = sim.lanes_of_edges_with(
             self.lane_end_zone | sim.merge_target_lanes() | sim.zipper_lanes())
+        self._merge_sides = self._merge_side_table() if merge_courtesy else {}
         self._uniform_speed = self._network_uniform_speed()
         for vid in sim.vehicle_ids():
             self._register(vid)
@@ -336,7 +343,8 @@ class KidlPlugin:
         ref = self.sim.type_param(type_id, KIDL_MODEL_PARAM).strip()
         if not ref:
             return default_model_path().resolve()
-        return resolve_model_ref(ref, self._base_dir, f"vType {type_id}")
+        return resolve_model_ref(ref, self._base_dir, f"vType {type_id}",
+                                 trust_model=self._trust)
 
     def _check_type_refs(self) -> None:
         """Refuse missing model files and bad failsafe params before the first step."""
@@ -442,6 +450,8 @@ class KidlPlugin:
                     and not b["safe"][i]} if self.merge_lanes else set())
         if self.lane_change_speeds and self.merge_lanes:
             self._lane_change_caps(vids, lanes, b, cap)
+        if self._merge_sides:
+            self._merge_leaders(vids, lanes, b, v, gap, v_lead, kind)
         if not near:
             if (self._safe_near or merging) and self.junction_safe_speed:
                 self._switch_junction_modes(vids, lanes, merging)
@@ -480,6 +490,60 @@ class KidlPlugin:
         if self.junction_safe_speed:
             self._switch_junction_modes(vids, lanes, minor_now)
         return cap
+
+    def _merge_side_table(self) -> dict[str, tuple[bool, bool, bool]]:
+        """Merge-edge lane -> (right neighbour lane must be left, left neighbour lane must be
+        left, this lane must be left): where :meth:`_merge_leaders` looks (lanes with none
+        of these are left out)."""
+        out: dict[str, tuple[bool, bool, bool]] = {}
+        zone = self.lane_end_zone
+        for ln in self.merge_lanes:
+            edge, _, k = ln.rpartition("_")
+            if not k.isdigit():
+                continue
+            right, left = f"{edge}_{int(k) - 1}", f"{edge}_{int(k) + 1}"
+            sides = (right in zone and right in self.merge_lanes,
+                     left in zone and left in self.merge_lanes, ln in zone)
+            if any(sides):
+                out[ln] = sides
+        return out
+
+    def _merge_leaders(self, vids: list[str], lanes: list[str], b: dict[str, np.ndarray],
+                       v: np.ndarray, gap: np.ndarray, v_lead: np.ndarray,
+                       kind: np.ndarray) -> None:
+        """MERGE COURTESY (in place): on merge edges, a car ahead on an adjacent lane that must
+        be left whose blinker points into this lane becomes the follower's leader (it makes
+        room, :func:`obstacles.makes_room`); a car on a lane it must leave that signals a
+        change follows the leader on its target lane too (it slows into the gap). Per-vehicle
+        reads (signals, ``getNeighbors``) only on merge edges."""
+        table = self._merge_sides
+        idx = [i for i, ln in enumerate(lanes) if ln in table]
+        if not idx:
+            return
+        sim = self.sim
+        own = sim.signals([vids[i] for i in idx])
+        get_speed = sim.get_speed
+        n = len(vids)
+        ob_gap, ob_speed = [math.nan] * n, [0.0] * n
+        min_gap, decel = b["min_gap"].tolist(), b["decel"].tolist()
+        v_l = v.tolist()
+        for j, i in enumerate(idx):
+            courtesy_r, courtesy_l, must_leave = table[lanes[i]]
+            for right, courtesy in ((True, courtesy_r), (False, courtesy_l)):
+                mine = MERGE_FOLLOW_TARGET and must_leave and own[j] & (BLINKER_RIGHT if right else BLINKER_LEFT)
+                if not (courtesy or mine):
+                    continue
+                toward_me = BLINKER_LEFT if right else BLINKER_RIGHT
+                for other, dist in sim.side_leaders(vids[i], right):
+                    g = dist + min_gap[i]
+                    if g > ob.MERGE_RANGE or g >= ob_gap[i]:
+                        continue
+                    if mine or sim.signals([other])[0] & toward_me:
+                        w = get_speed(other)
+                        if ob.makes_room(v_l[i], g, w, decel[i]):
+                            ob_gap[i], ob_speed[i] = g, w
+        ob.nearest(gap, v_lead, kind, np.array(ob_gap), np.array(ob_speed),
+                   np.full(n, ob.MERGE, dtype=np.int8))
 
     def _lane_change_caps(self, vids: list[str], lanes: list[str], b: dict[str, np.ndarray],
                           cap: np.ndarray) -> None:
@@ -643,7 +707,8 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
            base_dir: str | Path | None = None, trust_model: bool = False,
            record: bool = False, listener: bool = True, color: str | None = None,
            torch_threads: int | None = 1, speed_mode: int | None = None,
-           junction_safe_speed: bool = True, lane_change_speeds: bool = False) -> KidlPlugin:
+           junction_safe_speed: bool = True, lane_change_speeds: bool = False,
+           merge_courtesy: bool = False, model_roots: Sequence[str | Path] = ()) -> KidlPlugin:
     """Drive the KIDL vehicles of a running simulation from now on.
 
     ``conn``: the ``libsumo`` module, the ``traci`` module or a traci ``Connection`` of a
@@ -653,7 +718,9 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
     ``kidl.failsafe`` param, else none). ``kidl_vtypes``: None = the vTypes carrying
     ``kidl.model``; else vType ids and/or vClasses, ``["all"]``, or ``["none"]`` (no KIDL
     vehicle at all). ``base_dir``: where relative ``kidl.model`` paths start (the .sumocfg's
-    folder; default the current directory). ``trust_model``: passed to the model loader.
+    folder; default the current directory). ``trust_model``: passed to the model loader, and
+    lets ``kidl.model`` paths leave ``base_dir``. ``model_roots``: further folders a
+    ``kidl.model`` path may lie in (a sweep's original scenario folder).
     ``record``: keep per-step rows for :meth:`KidlPlugin.drain_records`. ``listener``: register
     a step listener (else call :meth:`KidlPlugin.step` before each simulationStep).
     ``color``: None, "model" or "accel" (for sumo-gui). ``torch_threads``: intra-op threads
@@ -667,7 +734,11 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
     ``lane_change_speeds``: on merge edges, SUMO's lane-change speed requests cap the
     command (see :meth:`KidlPlugin._lane_change_caps`; counted). Off by default: on the
     motorway scenario it changed arrivals from 205 to 203 (measured), for two more calls
-    per vehicle there.
+    per vehicle there. ``merge_courtesy``: on merge edges, cars signalling a change from a
+    lane that must be left into a KIDL vehicle's lane become its leader (it makes room), and
+    such a car follows its target-lane leader (:meth:`KidlPlugin._merge_leaders`). Off by
+    default: on scenarios/motorway (all KIDL, 600 s) it changed arrivals from 401 to 398 and
+    teleports from 0 to 1 (measured).
 
     Vehicles already in the network are taken over at once, and, with the listener, the
     first control step runs before this returns.
@@ -678,7 +749,9 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
                         trust_model=trust_model, record=record, color=color,
                         torch_threads=torch_threads, speed_mode=speed_mode,
                         junction_safe_speed=junction_safe_speed,
-                        lane_change_speeds=lane_change_speeds)
+                        lane_change_speeds=lane_change_speeds,
+                        merge_courtesy=merge_courtesy,
+                        model_roots=[Path(r) for r in model_roots])
     if listener:
         plugin.step()
 

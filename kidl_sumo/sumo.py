@@ -151,6 +151,9 @@ equal/right-before-left (=), off-blinking (o), zipper (Z). 'G' and 'M' have prio
 an unsignalled junction whose priority is the link's own."""
 
 
+BLINKER_RIGHT, BLINKER_LEFT = 1, 2
+"""SUMO's signal bits (``vehicle.getSignals``) of the right and left blinkers."""
+
 LC_BUSY_BITS = (1 << 8) | (0xF << 9) | (1 << 16) | (1 << 17) | (1 << 20)
 """Lane-change state bits (SUMO's LaneChangeAction): LCA_URGENT, LCA_BLOCKED (4 bits),
 LCA_AMBLOCKINGLEADER, LCA_AMBLOCKINGFOLLOWER, LCA_AMBLOCKINGFOLLOWER_DONTBRAKE."""
@@ -188,6 +191,8 @@ class SumoAdapter:
         self._get_allowed = pick("getAllowedSpeed")
         self._get_own_speed = pick("getSpeedWithoutTraCI")
         self._get_lc_state = pick("getLaneChangeState")
+        self._get_neighbors = pick("getNeighbors")
+        self._get_signals = pick("getSignals")
         self._type_cache: dict[str, TypeBounds] = {}
         self._lane_length: dict[str, float] = {}
         self._lane_speed: dict[str, float] = {}
@@ -325,6 +330,15 @@ class SumoAdapter:
         blocked, either side) or helping one (blocking a merging leader/follower)."""
         get = self._get_lc_state
         return [bool((get(v, 1)[0] | get(v, -1)[0]) & LC_BUSY_BITS) for v in vids]
+
+    def signals(self, vids: Sequence[str]) -> list[int]:
+        """SUMO's signal bits of each vehicle (1: right blinker, 2: left blinker, ...)."""
+        return list(map(self._get_signals, vids))
+
+    def side_leaders(self, vid: str, right: bool) -> list[tuple[str, float]]:
+        """Leaders on the lane to the right (``right``) or left of ``vid``: (id, distance
+        [m], gap minus the vehicle's minGap as for getLeader), SUMO's ``getNeighbors``."""
+        return list(self._get_neighbors(vid, 3 if right else 2) or ())
 
     def lanes(self, vids: Sequence[str]) -> list[str]:
         get_lane = self._get_lane

@@ -28,10 +28,23 @@ def test_yellow_counts_only_where_stopping_is_comfortable():
 def test_priority_links_are_free_and_closed_minor_links_stop():
     assert _kind("G") == ob.NONE and _kind("M") == ob.NONE
     assert _kind("O", prio=True) == ob.NONE
-    for state in "gmo=wZ":
+    for state in "gmo=w":
         assert _kind(state, open_=False) == ob.YIELD, state
         assert _kind(state, open_=True) == ob.NONE, state
     assert _kind("O", prio=False, open_=False) == ob.YIELD
+
+
+def test_zipper_links_are_left_to_sumos_zipper_merging():
+    """SUMO's zipper lets cars take turns into links it reports closed: no stop line there."""
+    assert _kind("Z", open_=False) == ob.NONE and _kind("Z", open_=True) == ob.NONE
+
+
+def test_merge_courtesy_only_for_cars_ahead_that_can_be_let_in_comfortably():
+    assert ob.makes_room(v=20.0, gap=30.0, v_other=18.0, decel=4.5)
+    assert not ob.makes_room(v=20.0, gap=5.0, v_other=20.0, decel=4.5)  # under 0.5 s: behind
+    assert not ob.makes_room(v=20.0, gap=ob.MERGE_RANGE + 1, v_other=20.0, decel=4.5)
+    assert not ob.makes_room(v=30.0, gap=40.0, v_other=0.0, decel=4.5)  # standing at its end
+    assert not ob.makes_room(v=20.0, gap=-1.0, v_other=20.0, decel=4.5)  # not ahead
 
 
 def test_stop_sign_needs_a_full_stop_first():

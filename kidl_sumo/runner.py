@@ -74,6 +74,7 @@ class RunConfig:
     """Which vTypes are KIDL: None = those with a kidl.model param; "all"; "none"; or a
     comma-separated list of vType ids and vClasses."""
     trust_model: bool = False  # let a model file run operators outside the allowlist
+    model_roots: tuple[Path, ...] = ()  # further folders kidl.model paths may lie in
     write_steps: bool = True  # kidl_steps/ (the plugin's per-step rows)
     summary_refresh_seconds: float = 5.0  # [s wall clock]
     part_seconds: float = 5.0  # a closed FCD / kidl_steps part at least this often [s wall]
@@ -191,7 +192,7 @@ def _attach(sim, cfg: RunConfig, model):
     return attach(sim.conn, model=model if model is not None else cfg.model,
                   failsafe=cfg.failsafe, kidl_vtypes=cfg.kidl_vtypes,
                   base_dir=Path(cfg.sumocfg).resolve().parent, trust_model=cfg.trust_model,
-                  record=True, listener=False,
+                  model_roots=cfg.model_roots, record=True, listener=False,
                   color="model" if cfg.gui else None, torch_threads=cfg.torch_threads)
 
 

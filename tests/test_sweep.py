@@ -292,3 +292,25 @@ def test_ray_executor_matches_local_processes(tmp_path: Path) -> None:
     a = pd.read_parquet(local.results)[COMPARED]
     b = pd.read_parquet(ray_out.results)[COMPARED]
     pd.testing.assert_frame_equal(a, b)
+
+
+def test_sweep_over_a_scenario_with_its_own_model_file(tmp_path: Path) -> None:
+    """A kidl.model path inside the scenario's folder stays allowed in the per-run copy (the
+    copy names it by absolute path, outside the copy's folder: the sweep vouches for the
+    original scenario folder)."""
+    import shutil
+    scen = tmp_path / "scen"
+    scen.mkdir()
+    net = ROOT / "networks" / "ring_230.net.xml"
+    shutil.copy(ROOT / "models" / "kidl.pt", scen / "mine.pt")
+    routes = (RING_MIXED.parent / "ring_mixed.rou.xml").read_text().replace(
+        'value="default"', 'value="mine.pt"')
+    (scen / "ring_mixed.rou.xml").write_text(routes)
+    cfg_text = RING_MIXED.read_text().replace("../../networks/ring_230.net.xml", str(net))
+    (scen / "ring_mixed.sumocfg").write_text(cfg_text)
+    toml = _ring_sweep(tmp_path, shares="[1.0]", seeds="[1]").read_text().replace(
+        str(RING_MIXED), str(scen / "ring_mixed.sumocfg"))
+    res = run_sweep(load_sweep(_toml(tmp_path, toml, "own.toml")), progress=False)
+    assert (res.completed, res.failed) == (1, 0), res.failures
+    table = pd.read_parquet(res.results)
+    assert table["vehicles_controlled"].iloc[0] > 0

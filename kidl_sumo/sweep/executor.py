@@ -91,7 +91,7 @@ def _run_in(spec: RunSpec, tmp: Path, final: Path) -> None:
         else Path(spec.model), end=spec.end, seed=spec.seed,
         failsafe=None if spec.failsafe == SCENARIO_FAILSAFE else spec.failsafe,
         sumo_args=args, progress=False, write_fcd=True, fcd_period=spec.fcd_period,
-        plots=spec.plots))
+        plots=spec.plots, model_roots=(Path(spec.scenario).resolve().parent,)))
     status = summary.get("status", "completed")
     if status != "completed":
         raise RuntimeError(f"run ended {status}: {summary.get('error') or 'no reason given'}")

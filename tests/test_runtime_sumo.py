@@ -1,6 +1,8 @@
 """SUMO runs end to end through libsumo: IDM oracle, untouched vehicles, outputs, failsafes."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -130,7 +132,8 @@ def _standing_queue(tmp_path, model, failsafe: str) -> dict:
                    f'value="{rou.name}"/></input><time><end value="40"/></time>'
                    '</configuration>')
     return run_scenario(RunConfig(sumocfg=cfg, out=None, failsafe=failsafe,
-                                  scripted={"a_stand": lambda t: 0.0}))
+                                  scripted={"a_stand": lambda t: 0.0},
+                                  model_roots=(Path(model).parent,)))
 
 
 def test_kinematic_failsafe_stops_before_a_standing_queue(tmp_path):

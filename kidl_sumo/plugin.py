@@ -40,6 +40,7 @@ from . import obstacles as ob
 from .controller import INTERVENTION_TOLERANCE, Failsafe, compute_step
 from .errors import UserInputError
 from .model import CarFollowingModel, load_model
+from .coverage import DEFAULT_BINS, Coverage, InputHistogram
 from .scenario import (KIDL_FAILSAFE_PARAM, KIDL_MODEL_PARAM, default_model_path,
                        resolve_model_ref)
 from .sumo import (BLINKER_LEFT, BLINKER_RIGHT, SPEED_MODE_BACKSTOP, SPEED_MODE_BACKSTOP_SAFE,
@@ -116,7 +117,13 @@ class ModelGroup:
     vids: list[str] = field(default_factory=list)
     rows: list[tuple] = field(default_factory=list)  # per vehicle: see _ROW
     last_cmd: np.ndarray = field(default_factory=lambda: np.zeros(0))  # [m/s]; NaN: none
+    inputs: InputHistogram | None = None  # what the run fed the model (record mode)
     _arrays: dict[str, np.ndarray] | None = None
+
+    @property
+    def coverage(self) -> Coverage | None:
+        """The label coverage stated in the model's card (None: not stated)."""
+        return Coverage.from_metadata(self.model.card.metadata)
 
     _ROW = ("accel", "decel", "min_gap", "max_speed", "emergency_decel", "speed_factor",
             "kinematic", "safe")
@@ -213,6 +220,21 @@ class KidlPlugin:
         return {t: {"path": str(i.group.path) if i.group.path else None,
                     "name": i.group.model.name, "failsafe": i.failsafe.value}
                 for t, i in self._types.items() if i is not None}
+
+    def input_coverage(self) -> dict[str, dict[str, Any]]:
+        """Model file -> the inputs fed to it so far against its label coverage (record mode):
+        rows, rows beyond the grid, ``share_outside_label_coverage`` (None: the card states
+        no coverage)."""
+        return {str(g.path or g.model.name): {k: v for k, v in
+                                              g.inputs.summary(g.coverage).items() if k != "bins"}
+                for g in self.groups if g.inputs is not None}
+
+    def plot_inputs(self, folder: str | Path) -> list[Path]:
+        """One PNG per model: 2-D histograms of the (s, dv) and (v, dv) inputs fed to it,
+        over the region its labels cover (``model_inputs_<model>.png`` in ``folder``)."""
+        return [g.inputs.plot(Path(folder) / f"model_inputs_{g.model.name}.png", g.coverage,
+                              title=g.model.name)
+                for g in self.groups if g.inputs is not None and g.inputs.n]
 
     @property
     def vehicles(self) -> list[str]:
@@ -344,7 +366,7 @@ class KidlPlugin:
         if not ref:
             return default_model_path().resolve()
         return resolve_model_ref(ref, self._base_dir, f"vType {type_id}",
-                                 trust_model=self._trust)
+                                 trust_model=self._trust, roots=self._model_roots)
 
     def _check_type_refs(self) -> None:
         """Refuse missing model files and bad failsafe params before the first step."""
@@ -379,6 +401,9 @@ class KidlPlugin:
             if group is None:
                 model = model or _load(path, self._trust)
                 group = ModelGroup(model=model, path=path, index=len(self.groups))
+                if self.record:
+                    cov = group.coverage
+                    group.inputs = InputHistogram(cov.bins if cov else DEFAULT_BINS)
                 self._groups_by_path[key] = group
                 self.groups.append(group)
             tb = self.sim.type_bounds(type_id)
@@ -636,7 +661,10 @@ class KidlPlugin:
 
     def _record(self, t: float, g: ModelGroup, v: np.ndarray, gap: np.ndarray,
                 v_lead: np.ndarray, kind: np.ndarray, backstop: np.ndarray, cmd) -> None:
-        x, _ = g.model.domain.clamp(_inputs(g.model, v, gap, v_lead))
+        raw_x = _inputs(g.model, v, gap, v_lead)
+        if g.inputs is not None:
+            g.inputs.add(raw_x)  # before clamping: where SUMO really took the model
+        x, _ = g.model.domain.clamp(raw_x)
         n = len(g.vids)
         free = kind == ob.NONE
         self._records.append({

@@ -348,6 +348,12 @@ def run_scenario(cfg: RunConfig, on_step: Callable[[float], None] | None = None,
         with contextlib.suppress(Exception):
             error.summary = summary.data  # type: ignore[attr-defined]  (printed by the CLI)
         raise error
+    if out is not None and cfg.plots and plugin is not None:
+        try:
+            pngs = plugin.plot_inputs(out)
+            summary.data["outputs"]["model_inputs_png"] = [str(p) for p in pngs]
+        except Exception as exc:  # a plot must not fail a finished run
+            log.warning("model-input plot failed: %s", exc)
     if out is not None and cfg.plots and outputs.fcd is not None and outputs.fcd.rows:
         try:
             png = _plot(cfg, out, outputs, summary.data.get("routes") or {})
@@ -372,7 +378,13 @@ def _plugin_summary(plugin) -> dict[str, Any]:
     models = {t: {**m, "sha256": _sha256(Path(m["path"])) if m.get("path") else None}
               for t, m in plugin.models.items()}
     stats = plugin.stats.as_dict()
-    return {**stats, "models": models,
+    inputs = plugin.input_coverage()
+    shares = [(m["rows"], m["share_outside_label_coverage"]) for m in inputs.values()
+              if m["share_outside_label_coverage"] is not None and m["rows"]]
+    return {**stats, "models": models, "model_inputs": inputs,
+            # share of all KIDL model inputs outside the labels of the model they were fed to
+            "inputs_outside_label_coverage": (sum(n * f for n, f in shares)
+                                              / sum(n for n, _ in shares)) if shares else None,
             # the names earlier summaries used
             "controlled_vehicle_steps": stats.get("vehicle_steps"),
             "lane_end_vehicle_steps": (stats.get("obstacle_steps") or {}).get("lane_end"),

@@ -65,3 +65,24 @@ def test_plot_writes_png(cov: Coverage, tmp_path) -> None:
     assert png.stat().st_size > 10_000
     with pytest.raises(ValueError, match=r"\[N, 3\]"):
         h.add(np.zeros((3, 2)))
+
+
+@pytest.mark.sumo
+def test_run_summary_states_the_share_of_inputs_outside_the_labels(tmp_path) -> None:
+    """A real run: every KIDL vehicle-step is one histogram row, the share outside the
+    coverage is what the card's coverage says of those rows, and the picture is written."""
+    from pathlib import Path
+
+    from kidl_sumo.model import read_card
+    from kidl_sumo.runner import RunConfig, run_scenario
+
+    root = Path(__file__).resolve().parents[1]
+    summary = run_scenario(RunConfig(sumocfg=root / "scenarios" / "ring" / "ring.sumocfg",
+                                     out=tmp_path / "run", end=30, write_fcd=False))
+    (path, inputs), = summary["model_inputs"].items()
+    assert inputs["rows"] == summary["controlled_vehicle_steps"] > 0
+    share = inputs["share_outside_label_coverage"]
+    assert 0.0 <= share <= 1.0 and summary["inputs_outside_label_coverage"] == share
+    assert Coverage.from_metadata(read_card(Path(path)).metadata) is not None
+    (png,) = summary["outputs"]["model_inputs_png"]
+    assert Path(png).stat().st_size > 10_000

@@ -498,7 +498,10 @@ class KidlPlugin:
                 if link is not None:
                     if not safe[i]:
                         minor_now.add(vid)
-                    k = self._link_kind(vid, lane, link, v_l[i], to_end, decel[i], emerg[i])
+                    # inside a junction the stop line is behind: a signal's red/yellow there
+                    # no longer applies, foes at internal junctions are SUMO's (mode 25)
+                    k = (self._link_kind(vid, lane, link, v_l[i], to_end, decel[i], emerg[i])
+                         if lane[:1] != ":" else ob.NONE)
                     if k != ob.NONE:
                         ob_gap[i], ob_kind[i] = to_end, k
                     via = link[4]

@@ -18,7 +18,6 @@ No simulator calls here: this module only reads and writes files.
 from __future__ import annotations
 
 import errno
-import json
 import logging
 import math
 import os
@@ -33,6 +32,7 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 import numpy as np
 
 from .errors import UserInputError
+from .files import dumps_strict, strict_jsonable, write_json_atomic
 
 log = logging.getLogger(__name__)
 
@@ -64,45 +64,13 @@ FCD_FORMATS = ("parts", "parquet")
 LOG_OPTIONS = ("--log", "-l", "--message-log", "--error-log")
 
 
-# -- strict JSON --------------------------------------------------------------------------
-def strict(obj: Any) -> Any:
-    """A copy of ``obj`` that is valid JSON: NaN/inf -> None, numpy scalars and arrays ->
-    Python, Paths and other objects -> str, tuples/sets -> lists."""
-    if isinstance(obj, float):
-        return obj if math.isfinite(obj) else None
-    if isinstance(obj, (bool, int, str)) or obj is None:
-        return obj
-    if isinstance(obj, np.generic):
-        return strict(obj.item())
-    if isinstance(obj, np.ndarray):
-        return strict(obj.tolist())
-    if isinstance(obj, Mapping):
-        return {str(k): strict(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple, set, frozenset)):
-        return [strict(v) for v in (sorted(obj, key=str) if isinstance(obj, (set, frozenset))
-                                    else obj)]
-    return str(obj)
-
-
-def dumps_strict(data: Any, indent: int | None = 2) -> str:
-    """JSON text of ``data`` with no bare NaN (``allow_nan=False`` after :func:`strict`)."""
-    return json.dumps(strict(data), indent=indent, allow_nan=False)
+# -- strict JSON (one implementation: kidl_sumo.files) ----------------------------------
+strict = strict_jsonable
 
 
 def write_strict_json(path: Path, data: Any) -> None:
     """Strict JSON written through a unique temporary, fsynced and renamed into place."""
-    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:8]}.tmp")
-    text = dumps_strict(data)
-    try:
-        with open(tmp, "w", encoding="utf-8") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        with _quiet():
-            tmp.unlink()
-        raise
+    write_json_atomic(path, data, fsync=True)
 
 
 class _quiet:

@@ -52,6 +52,7 @@ class StepCommand:
     v_next: np.ndarray  # commanded speed for the next step [m/s]
     clamped: int  # number of vehicles whose inputs were clamped into the model's domain
     interventions: int = 0  # vehicles whose command the kinematic failsafe lowered
+    capped: int = 0  # vehicles whose command was lowered to ``max_speed``
 
 
 def model_inputs(model: CarFollowingModel, v: np.ndarray, gap: np.ndarray,
@@ -116,8 +117,11 @@ def compute_step(model: CarFollowingModel, v: np.ndarray, gap: np.ndarray,
             floor = -(emergency_decel if emergency_decel is not None else decel_max)
             accel = np.where(binds, np.maximum(bound, floor), accel)
             interventions = int(binds.sum())
-    v_next = np.minimum(np.maximum(v + accel * dt, 0.0), max_speed)
+    v_free = v + accel * dt
+    capped = int(np.count_nonzero(v_free > max_speed + 1e-9))
+    v_next = np.minimum(np.maximum(v_free, 0.0), max_speed)
     return StepCommand(raw_accel=raw, accel=(v_next - v) / dt, v_next=v_next, clamped=clamped,
+                       capped=capped,
                        interventions=interventions)
 
 

@@ -119,6 +119,7 @@ class ModelGroup:
     last_cmd: np.ndarray = field(default_factory=lambda: np.zeros(0))  # [m/s]; NaN: none
     inputs: InputHistogram | None = None  # what the run fed the model (record mode)
     _arrays: dict[str, np.ndarray] | None = None
+    _counts: tuple[int, int] | None = None
 
     @property
     def coverage(self) -> Coverage | None:
@@ -140,8 +141,17 @@ class ModelGroup:
         self.last_cmd = np.delete(self.last_cmd, i)
         self._arrays = None
 
+    def counts(self) -> tuple[int, int]:
+        """(sumo-safe vehicles, kinematic-failsafe vehicles) in the group."""
+        b = self.arrays()
+        if self._counts is None:
+            self._counts = (int(np.count_nonzero(b["safe"])),
+                            int(np.count_nonzero(b["kinematic"])))
+        return self._counts
+
     def arrays(self) -> dict[str, np.ndarray]:
         if self._arrays is None:
+            self._counts = None
             a = np.array(self.rows, dtype=float).reshape(-1, len(self._ROW))
             self._arrays = {k: a[:, j] for j, k in enumerate(self._ROW)}
             self._arrays["kinematic"] = self._arrays["kinematic"] > 0
@@ -648,16 +658,18 @@ class KidlPlugin:
         s.vehicle_steps += n
         s.clamped_inputs += cmd.clamped
         s.model_braking_steps += int(np.count_nonzero(cmd.raw_accel < 0))
-        s.speed_capped_steps += int(np.count_nonzero(
-            v + np.clip(cmd.raw_accel, -b["emergency_decel"], b["accel"]) * self.dt
-            > cap + 1e-9))
+        s.speed_capped_steps += cmd.capped
         s.hard_braking_steps += int(np.count_nonzero(cmd.accel < -b["decel"] - 1e-9))
-        safe = b["safe"]
-        s.backstop_actions += int(np.count_nonzero(backstop & ~safe))
-        s.sumo_safe_interventions += int(np.count_nonzero(backstop & safe))
+        n_safe, n_kinematic = g.counts()
+        if n_safe:
+            safe = b["safe"]
+            s.backstop_actions += int(np.count_nonzero(backstop & ~safe))
+            s.sumo_safe_interventions += int(np.count_nonzero(backstop & safe))
+        else:
+            s.backstop_actions += int(np.count_nonzero(backstop))
         s.kinematic_interventions += cmd.interventions
-        s.kinematic_vehicle_steps += int(np.count_nonzero(b["kinematic"]))
-        s.safe_vehicle_steps += int(np.count_nonzero(safe))
+        s.kinematic_vehicle_steps += n_kinematic
+        s.safe_vehicle_steps += n_safe
         counts = np.bincount(kind, minlength=len(ob.KINDS))
         for k in range(1, len(ob.KINDS)):
             s.obstacle_steps[ob.KINDS[k]] += int(counts[k])

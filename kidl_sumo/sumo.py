@@ -316,8 +316,8 @@ class SumoAdapter:
         if self.backend == "traci" and None in pairs:  # traci: None, libsumo: ('', -1)
             pairs = [p or ("", -1.0) for p in pairs]
         lid = [p[0] for p in pairs]
-        dist = np.array([p[1] for p in pairs], dtype=float)
-        dist[~np.array(list(map(bool, lid)), dtype=bool)] = np.nan
+        nan = np.nan
+        dist = np.array([p[1] if p[0] else nan for p in pairs], dtype=float)
         return lid, dist
 
     def speeds_without_traci(self, vids: Sequence[str]) -> np.ndarray:

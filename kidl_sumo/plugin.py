@@ -174,7 +174,7 @@ class KidlPlugin:
                  base_dir: Path | None, trust_model: bool, record: bool,
                  color: str | None, torch_threads: int | None = 1,
                  speed_mode: int | None = None, junction_safe_speed: bool = True,
-                 lane_change_speeds: bool = False, merge_courtesy: bool = False,
+                 lane_change_speeds: bool = True, merge_courtesy: bool = False,
                  model_roots: Sequence[Path] = ()) -> None:
         if color is not None and color not in COLOR_MODES:
             raise UserInputError(None, f"color must be one of {COLOR_MODES}, got {color!r}")
@@ -750,7 +750,7 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
            base_dir: str | Path | None = None, trust_model: bool = False,
            record: bool = False, listener: bool = True, color: str | None = None,
            torch_threads: int | None = 1, speed_mode: int | None = None,
-           junction_safe_speed: bool = True, lane_change_speeds: bool = False,
+           junction_safe_speed: bool = True, lane_change_speeds: bool = True,
            merge_courtesy: bool = False, model_roots: Sequence[str | Path] = ()) -> KidlPlugin:
     """Drive the KIDL vehicles of a running simulation from now on.
 
@@ -775,9 +775,10 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
     junction, drive in mode 25: SUMO's safe speed (its gap acceptance, foes inside the
     junction) backs the model up there; counted as backstop actions.
     ``lane_change_speeds``: on merge edges, SUMO's lane-change speed requests cap the
-    command (see :meth:`KidlPlugin._lane_change_caps`; counted). Off by default: on the
-    motorway scenario it changed arrivals from 205 to 203 (measured), for two more calls
-    per vehicle there. ``merge_courtesy``: on merge edges, cars signalling a change from a
+    command (see :meth:`KidlPlugin._lane_change_caps`; counted). On by default: on
+    scenarios/motorway (600 s) it took models/idm.pt on an IDM vType from 354 to 376 arrivals
+    (SUMO's own IDM: 384) and left kidl.pt (401) and the grid unchanged (measured), for two
+    more calls per vehicle on merge edges. ``merge_courtesy``: on merge edges, cars signalling a change from a
     lane that must be left into a KIDL vehicle's lane become its leader (it makes room), and
     such a car follows its target-lane leader (:meth:`KidlPlugin._merge_leaders`). Off by
     default: on scenarios/motorway (all KIDL, 600 s) it changed arrivals from 401 to 398 and

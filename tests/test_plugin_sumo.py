@@ -382,7 +382,8 @@ def test_colours_for_sumo_gui(tmp_path):
     assert g == 200 and r == b < 200
 
 
-def _merge_run(tmp_path: Path, courtesy: bool) -> tuple[Any, int, int, int]:
+def _merge_run(tmp_path: Path, courtesy: bool, lane_change_speeds: bool = False
+               ) -> tuple[Any, int, int, int]:
     """KIDL cars on the through lane, SUMO's cars on the lane that ends and must merge in.
     Returns (plugin stats, halting vehicle-steps of the merging cars, collisions, arrived)."""
     net = _net(tmp_path, '<node id="a" x="0" y="0"/><node id="b" x="600" y="0" '
@@ -400,7 +401,8 @@ def _merge_run(tmp_path: Path, courtesy: bool) -> tuple[Any, int, int, int]:
     halting = collisions = 0
     arrived: set[str] = set()
     try:
-        plugin = kidl_sumo.attach(sumo, failsafe="none", merge_courtesy=courtesy)
+        plugin = kidl_sumo.attach(sumo, failsafe="none", merge_courtesy=courtesy,
+                                  lane_change_speeds=lane_change_speeds)
         while sumo.simulation.getMinExpectedNumber() > 0 and sumo.simulation.getTime() < 200:
             sumo.simulationStep()
             collisions += sumo.simulation.getCollidingVehiclesNumber()
@@ -416,9 +418,12 @@ def _merge_run(tmp_path: Path, courtesy: bool) -> tuple[Any, int, int, int]:
 def test_kidl_cars_make_room_for_a_car_merging_from_an_ending_lane(tmp_path):
     """Merge courtesy: a car ahead on the ending lane with its blinker towards the KIDL car's
     lane becomes the KIDL car's leader, so the merging cars wait less at their lane end than
-    without it; nobody collides and everyone arrives."""
+    without it; SUMO's lane-change speed requests (the default) do the same. Nobody collides
+    and everyone arrives."""
     on, halt_on, coll_on, arr_on = _merge_run(tmp_path / "on", True)
     off, halt_off, coll_off, arr_off = _merge_run(tmp_path / "off", False)
+    lcs, halt_lcs, coll_lcs, arr_lcs = _merge_run(tmp_path / "lcs", False, True)
     assert on.obstacle_steps["merge"] > 0 and off.obstacle_steps["merge"] == 0
-    assert coll_on == 0 and coll_off == 0 and arr_on == arr_off
-    assert halt_on < halt_off
+    assert coll_on == coll_off == coll_lcs == 0 and arr_on == arr_off == arr_lcs
+    assert halt_on < halt_off and halt_lcs < halt_off
+    assert lcs.lane_change_capped_steps > 0

@@ -104,7 +104,7 @@ from kidl_sumo.runner import RunConfig, run_scenario
 s = run_scenario(RunConfig(Path(sys.argv[1]), None, end=float(sys.argv[2]), write_fcd=False,
                            plots=False, failsafe=sys.argv[3]))
 print(json.dumps({k: s[k] for k in ("status", "collisions", "teleports", "vehicles_controlled",
-                                    "min_speed")}))
+                                    "min_speed", "clamped_inputs", "controlled_vehicle_steps")}))
 """
 
 
@@ -127,10 +127,12 @@ def test_freeway_runs_with_the_runtime_sumo_safe(name: str) -> None:
 
 
 @pytest.mark.sumo
-@pytest.mark.xfail(reason="the runtime does not yet treat the end of a lane the vehicle must "
-                          "leave (acceleration / weaving lane) as a standing obstacle: SUMO "
-                          "emergency-stops KIDL vehicles there and their KIDL followers collide",
-                   strict=False)
-def test_us101_weave_without_failsafe_has_no_collisions() -> None:
-    s = _run_runtime("us101/us101", 40.0, "none")
-    assert s["status"] == "completed" and s["collisions"] == 0
+@pytest.mark.parametrize("name", ["i80/i80", "us101/us101"])
+def test_freeway_runs_without_a_failsafe(name: str) -> None:
+    """The shipped freeway scenarios as shipped (failsafe none, the whole-domain model alone,
+    the lane ends and weaves of US-101 included): no collisions, no teleports, and the
+    model's inputs stay in its domain (clamped in under 0.1 % of vehicle-steps)."""
+    s = _run_runtime(name, 40.0, "none")
+    assert s["status"] == "completed" and s["collisions"] == 0 and s["teleports"] == 0
+    assert s["vehicles_controlled"] > 0 and s["min_speed"] >= 0
+    assert s["clamped_inputs"] <= 0.001 * s["controlled_vehicle_steps"]

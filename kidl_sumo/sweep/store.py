@@ -40,7 +40,9 @@ RUN_LOG = "run.log"
 """What a run's process printed (Python warnings, SUMO's messages), in its run folder."""
 RESULT_COLUMNS = ("status", "error", "steps", "sim_seconds", "wall_seconds", "vehicles_total",
                   "vehicles_controlled", "collisions", "teleports", "mean_speed", "speed_std",
-                  "min_gap", "clamped_inputs", "failsafe_interventions")
+                  "min_gap", "clamped_inputs", "failsafe_interventions",
+                  "controlled_vehicle_steps", "backstop_actions", "backstop_share",
+                  "inputs_outside_label_coverage")
 """Runner summary fields copied into the results table (plus the run's parameters and the
 sweep measures)."""
 

@@ -185,6 +185,8 @@ def test_cli_run_with_a_model_nan_at_run_time_is_one_line(tmp_path, ring_edges):
     line = _one_line(_cli("run", str(cfg), "--model", str(model), "--out",
                           str(tmp_path / "o"), "--no-progress"))
     assert "nan.pt" in line and "rule: finite outputs" in line and "for input [v=" in line
+    summary = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert summary["status"] == "failed" and "finite outputs" in summary["error"]
 
 
 # --- item 5: a model file is code ---------------------------------------------------------

@@ -90,10 +90,16 @@ def idm_type(tid: str, vclass: str = "passenger", speed_dev: float = 0.0,
             f'color="{color}"{prob}/>')
 
 
-def sumocfg(net: str, routes: str, end: float, comment: str) -> str:
-    """A .sumocfg text (paths relative to the config's folder; step 0.1 s, ballistic)."""
+def sumocfg(net: str, routes: str | list[str], end: float, comment: str, *,
+            check_junctions: bool = False, writer: str = "tools/build_scenarios.py") -> str:
+    """A .sumocfg text (paths relative to the config's folder; step 0.1 s, ballistic).
+    ``check_junctions``: SUMO counts collisions inside junctions too (the runtime always asks
+    for it; this puts it into the file for plain ``sumo`` runs)."""
+    routes = routes if isinstance(routes, str) else ",".join(routes)
+    junctions = ('        <collision.check-junctions value="true"/>\n' if check_junctions
+                 else "")
     return f"""<?xml version="1.0" encoding="UTF-8"?>
-<!-- {comment} Written by tools/build_scenarios.py. -->
+<!-- {comment} Written by {writer}. -->
 <configuration>
     <input>
         <net-file value="{net}"/>
@@ -107,7 +113,7 @@ def sumocfg(net: str, routes: str, end: float, comment: str) -> str:
     <processing>
         <step-method.ballistic value="true"/>
         <collision.action value="warn"/>
-        <time-to-teleport value="300"/>
+{junctions}        <time-to-teleport value="300"/>
     </processing>
     <report>
         <no-step-log value="true"/>

@@ -48,6 +48,9 @@ from pathlib import Path
 import sumolib
 from lxml import etree
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from build_scenarios import sumocfg as shipped_sumocfg  # noqa: E402  (one .sumocfg writer)
+
 ROOT = Path(__file__).resolve().parents[1]
 """Repository root."""
 NETWORKS = ROOT / "networks"
@@ -320,29 +323,8 @@ def motorway_routes(net: Path, d: Demand, out: Path) -> None:
 
 def sumocfg(net: str, routes: list[str], end: float, comment: str) -> str:
     """A .sumocfg (step 0.1 s, ballistic, collisions checked inside junctions too)."""
-    return f"""<?xml version="1.0" encoding="UTF-8"?>
-<!-- {comment} Written by tools/build_traffic_scenarios.py. -->
-<configuration>
-    <input>
-        <net-file value="{net}"/>
-        <route-files value="{",".join(routes)}"/>
-    </input>
-    <time>
-        <begin value="0"/>
-        <end value="{end:g}"/>
-        <step-length value="0.1"/>
-    </time>
-    <processing>
-        <step-method.ballistic value="true"/>
-        <collision.action value="warn"/>
-        <collision.check-junctions value="true"/>
-        <time-to-teleport value="300"/>
-    </processing>
-    <report>
-        <no-step-log value="true"/>
-    </report>
-</configuration>
-"""
+    return shipped_sumocfg(net, routes, end, comment, check_junctions=True,
+                           writer="tools/build_traffic_scenarios.py")
 
 
 def write_scenario(name: str, net: Path, demands: tuple[Demand, ...], routes_fn,

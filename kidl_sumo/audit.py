@@ -156,7 +156,7 @@ class Audit:
     def for_plugin(cls, session: Any, plugin: Any, **kw: Any) -> "Audit":
         """An audit whose KIDL group is the vTypes ``plugin`` (a :class:`KidlPlugin`) drives,
         with its backstop count (``stats.backstop_actions``)."""
-        pick = getattr(plugin, "is_kidl_type", None) or getattr(plugin, "_selected")
+        pick = plugin.is_kidl_type
 
         def backstop() -> int | None:
             return plugin.stats.as_dict().get("backstop_actions")

@@ -361,7 +361,8 @@ class KidlPlugin:
         self._safe_near.discard(vid)
 
     # -- types and models --------------------------------------------------------------------
-    def _selected(self, type_id: str) -> bool:
+    def is_kidl_type(self, type_id: str) -> bool:
+        """Whether vehicles of this (concrete) vType are KIDL vehicles in this simulation."""
         sel = self._selector
         if sel is None:
             return bool(self.sim.type_param(type_id, KIDL_MODEL_PARAM).strip())
@@ -381,7 +382,7 @@ class KidlPlugin:
     def _check_type_refs(self) -> None:
         """Refuse missing model files and bad failsafe params before the first step."""
         for type_id in self.sim.type_ids():
-            if self._selected(type_id):
+            if self.is_kidl_type(type_id):
                 if self._override is None:
                     self._model_path(type_id)
                 self._type_failsafe(type_id)
@@ -401,7 +402,7 @@ class KidlPlugin:
         if type_id in self._types:
             return self._types[type_id]
         info = None
-        if self._selected(type_id):
+        if self.is_kidl_type(type_id):
             if self._override is not None:
                 key, path, model = "override", None, self._override
             else:

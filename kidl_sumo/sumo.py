@@ -21,6 +21,7 @@ import os
 import sys
 import tempfile
 from dataclasses import dataclass
+from operator import itemgetter
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
@@ -305,7 +306,7 @@ class SumoAdapter:
     # -- per-step reads (SUMO's state of this step) ------------------------------------------
     def speeds(self, vids: Sequence[str]) -> np.ndarray:
         """Speeds [m/s] read from SUMO."""
-        return np.array(list(map(self._get_speed, vids)), dtype=float)
+        return np.fromiter(map(self._get_speed, vids), dtype=float, count=len(vids))
 
     def leaders(self, vids: Sequence[str], lookahead: float = LEADER_LOOKAHEAD
                 ) -> tuple[list[str], np.ndarray]:
@@ -315,9 +316,10 @@ class SumoAdapter:
         pairs = [get_leader(v, lookahead) for v in vids]
         if self.backend == "traci" and None in pairs:  # traci: None, libsumo: ('', -1)
             pairs = [p or ("", -1.0) for p in pairs]
-        lid = [p[0] for p in pairs]
-        nan = np.nan
-        dist = np.array([p[1] if p[0] else nan for p in pairs], dtype=float)
+        n = len(pairs)
+        lid = list(map(itemgetter(0), pairs))
+        dist = np.fromiter(map(itemgetter(1), pairs), dtype=float, count=n)
+        dist[~np.fromiter(map(bool, lid), dtype=bool, count=n)] = np.nan
         return lid, dist
 
     def speeds_without_traci(self, vids: Sequence[str]) -> np.ndarray:

@@ -28,6 +28,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import sumolib
+
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))
@@ -59,7 +61,8 @@ def _wall(cmd: list[str], cwd: Path) -> float:
 
 
 def _sumo(cfg: Path, steps: int, extra: list[str]) -> list[str]:
-    return ["sumo", "-c", str(cfg), "--end", f"{steps / 10:g}", "--step-length", "0.1",
+    return [sumolib.checkBinary("sumo"), "-c", str(cfg), "--end", f"{steps / 10:g}",
+            "--step-length", "0.1",
             "--step-method.ballistic", "true", "--no-step-log", "true",
             "--duration-log.disable", "true", "--precision", "6", *extra]
 

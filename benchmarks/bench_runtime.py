@@ -25,6 +25,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import sumolib
 
 from kidl_sumo.model import CarFollowingModel, load_model
 from kidl_sumo.scenario import default_model_path
@@ -47,7 +48,7 @@ def write_scenario(folder: Path, n: int, steps: int, model: Path) -> Path:
                                       f'<node id="b" x="{ROAD:g}" y="0"/></nodes>')
     (folder / "r.edg.xml").write_text('<edges><edge id="road" from="a" to="b" '
                                       f'numLanes="{LANES}" speed="40"/></edges>')
-    subprocess.run(["netconvert", "-n", "r.nod.xml", "-e", "r.edg.xml", "-o", "road.net.xml",
+    subprocess.run([sumolib.checkBinary("netconvert"), "-n", "r.nod.xml", "-e", "r.edg.xml", "-o", "road.net.xml",
                     "--no-warnings", "true"], cwd=folder, check=True, capture_output=True)
     p = IDM
     lines = ['<routes>',

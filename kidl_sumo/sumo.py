@@ -120,21 +120,6 @@ class TypeBounds:
     emergency_decel: float = 9.0  # [m/s^2]
 
 
-@dataclass
-class FcdRows:
-    """One FCD sample of all vehicles in the network."""
-
-    ids: list[str]
-    vtype: list[str]
-    lane: list[str]
-    pos: np.ndarray  # lane position [m]
-    odometer: np.ndarray  # distance driven since departure [m]
-    speed: np.ndarray  # [m/s]
-    accel: np.ndarray  # [m/s^2]
-    gap: np.ndarray  # [m]
-    leader: list[str]
-
-
 def _backend_of(conn: Any) -> str:
     """'libsumo' or 'traci', from the module or connection the caller passes."""
     name = getattr(conn, "__name__", "")
@@ -436,28 +421,6 @@ class SumoAdapter:
             v = self._lane_speed[lane] = float(self.conn.lane.getMaxSpeed(lane))
         return v
 
-    def read_fcd(self) -> FcdRows:
-        """Position, speed, acceleration and leader of every vehicle in the network."""
-        veh = self.conn.vehicle
-        ids = list(veh.getIDList())
-        n = len(ids)
-        pos, odo, spd, acc, gap = (np.empty(n) for _ in range(5))
-        vtype, lane, leader = [""] * n, [""] * n, [""] * n
-        for i, vid in enumerate(ids):
-            vtype[i] = veh.getTypeID(vid)
-            lane[i] = veh.getLaneID(vid)
-            pos[i] = veh.getLanePosition(vid)
-            odo[i] = veh.getDistance(vid)
-            spd[i] = veh.getSpeed(vid)
-            acc[i] = veh.getAcceleration(vid)
-            ld = veh.getLeader(vid, LEADER_LOOKAHEAD)
-            if ld and ld[0]:
-                leader[i] = ld[0]
-                gap[i] = ld[1] + veh.getMinGap(vid)
-            else:
-                gap[i] = np.nan
-        return FcdRows(ids, vtype, lane, pos, odo, spd, acc, gap, leader)
-
     def collisions(self) -> list[dict[str, object]]:
         """Collisions of the last step: collider, victim, their vTypes, kind, lane, position."""
         return [{"collider": c.collider, "victim": c.victim, "collider_type": c.colliderType,
@@ -697,8 +660,8 @@ class AuditReader:
         self._veh_links = pick("vehicle", veh, "getNextLinks")
         self._lane_ids = pick("lane", lane, "getLastStepVehicleIDs")
         self._tls_state = pick("trafficlight", self.conn.trafficlight, "getRedYellowGreenState")
-        self._lane_length: dict[str, float] = {}
-        self._lane_speed: dict[str, float] = {}
+        self.lane_length = sim.lane_length  # [m], the adapter's cache
+        self.lane_speed = sim.lane_speed  # [m/s], the adapter's cache
 
     # -- network (read once) -------------------------------------------------------------------
     def watched_links(self) -> list[AuditLink]:
@@ -721,19 +684,6 @@ class AuditReader:
                 if tls or state in YIELD_STATES:
                     out.append(AuditLink(ln, via, tls, index, "" if tls else state))
         return out
-
-    def lane_length(self, lane: str) -> float:
-        v = self._lane_length.get(lane)
-        if v is None:
-            v = self._lane_length[lane] = float(self.conn.lane.getLength(lane))
-        return v
-
-    def lane_speed(self, lane: str) -> float:
-        """The lane's speed limit [m/s] (cached: limits do not change during a run)."""
-        v = self._lane_speed.get(lane)
-        if v is None:
-            v = self._lane_speed[lane] = float(self.conn.lane.getMaxSpeed(lane))
-        return v
 
     def min_lane_speed(self) -> float:
         """Lowest speed limit of any lane [m/s] (internal lanes included)."""

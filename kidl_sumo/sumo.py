@@ -162,11 +162,9 @@ class SumoAdapter:
     def __init__(self, conn: Any) -> None:
         self.conn = conn
         self.backend = _backend_of(conn)
-        veh = conn.vehicle
-        raw = getattr(conn, "_libsumo", None) if self.backend == "libsumo" else None
 
         def pick(name: str):
-            return getattr(raw, f"vehicle_{name}", None) or getattr(veh, name)
+            return self.binding("vehicle", name)
 
         self._get_speed = pick("getSpeed")
         self._get_leader = pick("getLeader")
@@ -182,6 +180,13 @@ class SumoAdapter:
         self._type_cache: dict[str, TypeBounds] = {}
         self._lane_length: dict[str, float] = {}
         self._lane_speed: dict[str, float] = {}
+
+    def binding(self, module: str, name: str) -> Callable[..., Any]:
+        """``conn.<module>.<name>``; with libsumo its raw binding (the Python wrappers double
+        the cost of each call)."""
+        raw = getattr(self.conn, "_libsumo", None) if self.backend == "libsumo" else None
+        return (getattr(raw, f"{module}_{name}", None) if raw is not None else None) \
+            or getattr(getattr(self.conn, module), name)
 
     # -- time ----------------------------------------------------------------------------------
     @property
@@ -647,19 +652,12 @@ class AuditReader:
     def __init__(self, sim: SumoAdapter) -> None:
         self.sim = sim
         self.conn = sim.conn
-        raw = getattr(self.conn, "_libsumo", None) if sim.backend == "libsumo" else None
-        veh, lane = self.conn.vehicle, self.conn.lane
-
-        def pick(mod: str, api: Any, name: str):
-            return (getattr(raw, f"{mod}_{name}", None) if raw is not None else None) \
-                or getattr(api, name)
-
-        self._veh_speed = pick("vehicle", veh, "getSpeed")
-        self._veh_lane = pick("vehicle", veh, "getLaneID")
-        self._veh_pos = pick("vehicle", veh, "getLanePosition")
-        self._veh_links = pick("vehicle", veh, "getNextLinks")
-        self._lane_ids = pick("lane", lane, "getLastStepVehicleIDs")
-        self._tls_state = pick("trafficlight", self.conn.trafficlight, "getRedYellowGreenState")
+        self._veh_speed = sim.binding("vehicle", "getSpeed")
+        self._veh_lane = sim.binding("vehicle", "getLaneID")
+        self._veh_pos = sim.binding("vehicle", "getLanePosition")
+        self._veh_links = sim.binding("vehicle", "getNextLinks")
+        self._lane_ids = sim.binding("lane", "getLastStepVehicleIDs")
+        self._tls_state = sim.binding("trafficlight", "getRedYellowGreenState")
         self.lane_length = sim.lane_length  # [m], the adapter's cache
         self.lane_speed = sim.lane_speed  # [m/s], the adapter's cache
 

@@ -10,15 +10,25 @@ off; no FCD, no outputs), each variant a fresh libsumo simulation of the same se
 * ``kidl``: ``kidl_sumo.attach(libsumo, listener=False)`` + ``plugin.step()`` before each
   ``simulationStep`` (all vehicles KIDL, the model file given).
 
-It prints ms/step (steps after a warm-up, best of ``--repeat`` interleaved rounds) and the
-ratios kidl/sumo and kidl/floor (target <= 1.3x the floor), then the model's inference time
-per batch of 1,000 rows: TorchScript on one thread vs a plain numpy forward of the weights.
+Rounds: each round runs the three variants once, in an order that rotates from round to
+round (so a busy spell of the machine does not always hit the same variant). It prints, per
+vehicle count, ms/step (steps after a warm-up) and the ratios kidl/sumo and kidl/floor
+(target <= 1.3x the floor) three ways:
 
-    python benchmarks/bench_runtime.py [--model models/kidl.pt] [--vehicles 1000]
+* ``best``: best round of each variant (the old figure);
+* ``median``: the median over rounds of the ratio within a round (paired), with its range;
+* ``per-step min``: every run of a variant is the same deterministic simulation, so the time
+  of step k is taken as its minimum over rounds before summing (noise only ever adds time).
+
+Then the model's inference time per batch of 1,000 rows: TorchScript on one thread vs a plain
+numpy forward of the weights.
+
+    python benchmarks/bench_runtime.py [--model models/kidl.pt] [--vehicles 1000] [--repeat 5]
 """
 from __future__ import annotations
 
 import argparse
+import statistics
 import subprocess
 import tempfile
 import time
@@ -82,8 +92,9 @@ def _numpy_idm(v: np.ndarray, gap: np.ndarray, vl: np.ndarray) -> np.ndarray:
     return p["a"] * (1 - (v / p["v0"]) ** p["delta"] - (ss / np.maximum(s, 0.1)) ** 2)
 
 
-def run_variant(cfg: Path, variant: str, steps: int, warm: int, model: Path) -> float:
-    """ms per step of one variant after ``warm`` steps."""
+def run_variant(cfg: Path, variant: str, steps: int, warm: int, model: Path) -> np.ndarray:
+    """Duration of each step after the first ``warm`` ones [ms]: the variant's control work
+    plus SUMO's simulationStep."""
     import kidl_sumo
     libsumo = _import_libsumo()
     libsumo.start(["sumo", "-c", str(cfg)] + SUMO_ARGS)
@@ -101,10 +112,10 @@ def run_variant(cfg: Path, variant: str, steps: int, warm: int, model: Path) -> 
         elif variant == "floor":
             for vid in ids:
                 libsumo.vehicle.setSpeedMode(vid, SPEED_MODE_BACKSTOP)
-        t0 = 0.0
+        clock = time.perf_counter
+        times = np.zeros(steps)
         for k in range(steps):
-            if k == warm:
-                t0 = time.perf_counter()
+            t0 = clock()
             if plugin is not None:
                 plugin.step()
             elif variant == "floor":
@@ -118,12 +129,12 @@ def run_variant(cfg: Path, variant: str, steps: int, warm: int, model: Path) -> 
                 for x, s in zip(ids, v_next.tolist()):
                     set_speed(x, s)
             step()
-        elapsed = time.perf_counter() - t0
+            times[k] = clock() - t0
         if plugin is not None:
             assert plugin.stats.vehicles_controlled == len(ids)
     finally:
         libsumo.close()
-    return 1000.0 * elapsed / (steps - warm)
+    return 1000.0 * times[warm:]
 
 
 def numpy_forward(model: CarFollowingModel):
@@ -175,32 +186,54 @@ def bench_inference(model: CarFollowingModel, n: int = 1000, reps: int = 2000) -
         torch.set_num_threads(before)
 
 
+VARIANTS = ("sumo", "floor", "kidl")
+
+
+def report(n: int, runs: dict[str, list[np.ndarray]]) -> None:
+    """Print ms/step and the ratios of ``runs`` (per variant, one per-step array per round)."""
+    mean = {k: [float(t.mean()) for t in v] for k, v in runs.items()}
+    best = {k: min(v) for k, v in mean.items()}
+    step_min = {k: float(np.min(np.stack(v), axis=0).mean()) for k, v in runs.items()}
+
+    def paired(base: str) -> str:
+        r = [a / b for a, b in zip(mean["kidl"], mean[base])]
+        return f"{statistics.median(r):5.2f}x ({min(r):.2f}-{max(r):.2f})"
+
+    print(f"{n:5d} vehicles, {len(mean['kidl'])} rounds, ms/step "
+          f"(SUMO IDM / floor / KIDL) and KIDL/SUMO, KIDL/floor (target <= 1.3x):")
+    for label, ms in (("best", best), ("per-step min", step_min)):
+        print(f"  {label:13s} {ms['sumo']:7.3f} {ms['floor']:7.3f} {ms['kidl']:7.3f} | "
+              f"KIDL/SUMO {ms['kidl'] / ms['sumo']:5.2f}x  KIDL/floor "
+              f"{ms['kidl'] / ms['floor']:5.2f}x  floor/SUMO {ms['floor'] / ms['sumo']:5.2f}x")
+    print(f"  median of paired rounds (range): KIDL/SUMO {paired('sumo')}  "
+          f"KIDL/floor {paired('floor')}")
+    print("  rounds, KIDL/floor: " + " ".join(f"{a / b:.2f}" for a, b in
+                                             zip(mean["kidl"], mean["floor"])))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", type=Path, default=None)
     ap.add_argument("--vehicles", type=int, nargs="+", default=[1000])
     ap.add_argument("--steps", type=int, default=400)
     ap.add_argument("--warm", type=int, default=50)
-    ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--repeat", type=int, default=5)
     args = ap.parse_args()
     model_path = (args.model or default_model_path()).resolve()
     model = load_model(model_path)
     print(f"model: {model_path.name}; {LANES}-lane road, no FCD, ms/step after "
-          f"{args.warm} warm-up steps, best of {args.repeat}")
+          f"{args.warm} warm-up steps, {args.repeat} interleaved rounds")
     with tempfile.TemporaryDirectory() as tmp:
         for n in args.vehicles:
             folder = Path(tmp) / f"n{n}"
             folder.mkdir()
             cfg = write_scenario(folder, n, args.steps, model_path)
-            best = {k: float("inf") for k in ("sumo", "floor", "kidl")}
-            for _ in range(args.repeat):
-                for variant in best:
-                    ms = run_variant(cfg, variant, args.steps, args.warm, model_path)
-                    best[variant] = min(best[variant], ms)
-            print(f"{n:5d} vehicles: SUMO IDM {best['sumo']:7.3f}  floor {best['floor']:7.3f}"
-                  f"  KIDL {best['kidl']:7.3f} ms/step | KIDL/SUMO {best['kidl'] / best['sumo']:5.2f}x"
-                  f"  KIDL/floor {best['kidl'] / best['floor']:5.2f}x (target <= 1.3x)"
-                  f"  floor/SUMO {best['floor'] / best['sumo']:5.2f}x")
+            runs: dict[str, list[np.ndarray]] = {k: [] for k in VARIANTS}
+            for r in range(args.repeat):
+                for variant in VARIANTS[r % 3:] + VARIANTS[:r % 3]:
+                    runs[variant].append(run_variant(cfg, variant, args.steps, args.warm,
+                                                     model_path))
+            report(n, runs)
     bench_inference(model)
 
 

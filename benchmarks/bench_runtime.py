@@ -20,8 +20,8 @@ vehicle count, ms/step (steps after a warm-up) and the ratios kidl/sumo and kidl
 * ``per-step min``: every run of a variant is the same deterministic simulation, so the time
   of step k is taken as its minimum over rounds before summing (noise only ever adds time).
 
-Then the model's inference time per batch of 1,000 rows: TorchScript on one thread vs a plain
-numpy forward of the weights.
+Then the model's inference time per batch of 1,000 rows: TorchScript on one thread vs the
+runtime's numpy forward of the same weights (:mod:`kidl_sumo.model_numpy`).
 
     python benchmarks/bench_runtime.py [--model models/kidl.pt] [--vehicles 1000] [--repeat 5]
 """
@@ -137,52 +137,34 @@ def run_variant(cfg: Path, variant: str, steps: int, warm: int, model: Path) -> 
     return 1000.0 * times[warm:]
 
 
-def numpy_forward(model: CarFollowingModel):
-    """A plain numpy forward of the same weights (StudentMLP layout or IDM parameters)."""
-    sd = {k: v.detach().double().numpy() for k, v in model.module.state_dict().items()}
-    if "x_mean" in sd:
-        layers = sorted({int(k.split(".")[1]) for k in sd if k.startswith("net.")})
-        training = model.card.metadata.get("training")
-        student = (training.get("student", {}) or {}) if isinstance(training, dict) else {}
-        acts = {"tanh": np.tanh, "softplus": lambda z: np.logaddexp(0, z),
-                "silu": lambda z: z / (1 + np.exp(-z))}
-        act = acts[student.get("activation", "tanh")]
-
-        def f(x: np.ndarray) -> np.ndarray:
-            z = (x - sd["x_mean"]) / sd["x_std"]
-            for j, i in enumerate(layers):
-                z = z @ sd[f"net.{i}.weight"].T + sd[f"net.{i}.bias"]
-                if j < len(layers) - 1:
-                    z = act(z)
-            return z[:, 0] * sd["a_scale"][0] + sd["a_shift"][0]
-        return f
-    p = model.card.metadata["parameters"]
-
-    def idm(x: np.ndarray) -> np.ndarray:
-        v, s, dv = x[:, 0], x[:, 1], x[:, 2]
-        ss = p["s0"] + np.maximum(0, v * p["T"] + v * dv / (2 * np.sqrt(p["a"] * p["b"])))
-        return p["a"] * (1 - (v / p["v0"]) ** p["delta"] - (ss / np.maximum(s, 1e-3)) ** 2)
-    return idm
-
-
 def bench_inference(model: CarFollowingModel, n: int = 1000, reps: int = 2000) -> None:
+    """Forward of ``n`` rows through ``predict_rows``: the TorchScript module on one thread vs
+    the runtime's numpy forward of the same weights (where the model has one), hot loop."""
     import torch
     before = torch.get_num_threads()
     torch.set_num_threads(1)
+    twin = model.numpy_forward
     try:
         rng = np.random.default_rng(0)
         lo, hi = model.domain.lower, model.domain.upper
         x = lo + rng.random((n, 3)) * (hi - lo)
-        f = numpy_forward(model)
-        np.testing.assert_allclose(f(x), model.predict_rows(x), rtol=1e-4, atol=1e-4)
-        for name, fn in (("torchscript", model.predict_rows), ("numpy", f)):
-            fn(x)
+        paths = [("torchscript", None)] + ([("numpy", twin)] if twin is not None else [])
+        out = {}
+        for name, f in paths:
+            model.numpy_forward = f
+            out[name] = model.predict_rows(x)
             t0 = time.perf_counter()
             for _ in range(reps):
-                fn(x)
+                model.predict_rows(x)
             print(f"inference, batch of {n}: {name:12s} "
                   f"{1e6 * (time.perf_counter() - t0) / reps:8.1f} us")
+        if twin is not None:
+            print(f"  numpy vs torchscript: max |diff| "
+                  f"{np.abs(out['numpy'] - out['torchscript']).max():.2g} m/s^2")
+        else:
+            print("  (no numpy forward for this model: the runtime uses TorchScript)")
     finally:
+        model.numpy_forward = twin
         torch.set_num_threads(before)
 
 

@@ -31,6 +31,11 @@ and runs nothing (``kidl-sumo inspect``). :func:`load_model` checks, in this ord
 
 Rule 5 is checked again on every :meth:`CarFollowingModel.predict_rows` call: a bad output or
 a forward that raises is a :class:`ModelOutputError` naming the file, the rule and an input row.
+
+A TorchScript module of the project's own student layout (tanh ``StudentMLP``) is run by a numpy
+forward of its weights once it agrees with the module on a check batch
+(:mod:`kidl_sumo.model_numpy`); a non-finite result there falls back to the module, so the
+checks and errors above are unchanged.
 """
 from __future__ import annotations
 
@@ -350,6 +355,8 @@ class CarFollowingModel:
         self.card = card
         self.domain = card.domain
         self._dtype = getattr(torch, card.dtype)
+        self.numpy_forward: Callable[[np.ndarray], np.ndarray] | None = None
+        """Set by :func:`load_model` where a checked numpy forward replaces the module."""
 
     @property
     def name(self) -> str:
@@ -365,6 +372,12 @@ class CarFollowingModel:
             raise ValueError(f"predict_rows needs rows [N, 3], got shape {x.shape}")
         if x.shape[0] == 0:
             return np.zeros(0)
+        if self.numpy_forward is not None:
+            with np.errstate(all="ignore"):  # NaN/inf inputs: the module's path reports them
+                a = self.numpy_forward(x)
+                total = a.sum()
+            if math.isfinite(total):  # else the module's own output and checks decide
+                return a
         xt = torch.from_numpy(x).to(self._dtype)
         try:
             with torch.inference_mode():
@@ -599,6 +612,12 @@ def _load_export(path: Path, trust_model: bool) -> Any:
                                        f"({_first_line(exc)})") from exc
 
 
+TWIN_CHECK_POINTS_PER_AXIS = 16
+TWIN_CHECK_RANDOM_ROWS = 4096
+"""The numpy forward must match the module on this grid over the domain and these random
+rows in it (see :func:`_attach_numpy_forward`)."""
+
+
 def probe_batch(domain: Domain) -> np.ndarray:
     """Points spread over the domain where every model must give a finite output."""
     return domain.grid(PROBE_POINTS_PER_AXIS)
@@ -625,7 +644,25 @@ def load_model(path: str | Path, trust_model: bool = False) -> CarFollowingModel
         raise _raised_error(str(path), module, xt, x, exc,
                             f"on the load probe [{len(x)}, 3]") from exc
     check_output(str(path), x, out, when="on the load probe")
+    if fmt == "torchscript":
+        _attach_numpy_forward(model)
     return model
+
+
+def _attach_numpy_forward(model: CarFollowingModel) -> None:
+    """Use :func:`kidl_sumo.model_numpy.numpy_twin` where the module allows (the check batch:
+    a grid over the domain plus random rows in it)."""
+    from .model_numpy import numpy_twin
+    dom = model.domain
+    rng = np.random.default_rng(0)
+    lo, hi = dom.lower, dom.upper
+    check = np.concatenate([dom.grid(TWIN_CHECK_POINTS_PER_AXIS),
+                            lo + rng.random((TWIN_CHECK_RANDOM_ROWS, 3)) * (hi - lo)])
+    try:
+        reference = model.predict_rows(check)
+    except ModelOutputError:
+        return
+    model.numpy_forward = numpy_twin(model.module, model.card.dtype, check, reference)
 
 
 def read_metadata(path: str | Path) -> tuple[Any, dict[str, Any]]:

@@ -262,7 +262,9 @@ class KidlPlugin:
         if self.stats.steps % LANE_SPEED_REFRESH_STEPS == 0:
             self._lane_speed.clear()
         speeds_now: dict[str, float] = {}
-        threads = _torch_threads(self.torch_threads)
+        torch_used = any(g.vids and getattr(g.model, "numpy_forward", None) is None
+                         for g in self.groups)
+        threads = _torch_threads(self.torch_threads if torch_used else None)
         try:
             for g in self.groups:
                 if g.vids:
@@ -770,6 +772,7 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
     ``color``: None, "model" or "accel" (for sumo-gui). ``torch_threads``: intra-op threads
     for inference during :meth:`KidlPlugin.step`, restored after it (batches of a few
     thousand rows are fastest on one; extra threads stall on busy cores); None: leave torch's.
+    Not touched in steps where every model runs its numpy forward (:mod:`kidl_sumo.model_numpy`).
     ``speed_mode``: SUMO speed mode of KIDL vehicles without the sumo-safe failsafe (default
     :data:`~kidl_sumo.sumo.SPEED_MODE_BACKSTOP`); for experiments. ``junction_safe_speed``:
     vehicles within sight of a signal, a non-priority link or a turn, and inside that

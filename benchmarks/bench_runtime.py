@@ -143,7 +143,7 @@ def bench_inference(model: CarFollowingModel, n: int = 1000, reps: int = 2000) -
     import torch
     before = torch.get_num_threads()
     torch.set_num_threads(1)
-    twin = model.numpy_forward
+    twin = getattr(model, "numpy_forward", None)  # None also for code before it existed
     try:
         rng = np.random.default_rng(0)
         lo, hi = model.domain.lower, model.domain.upper
@@ -151,7 +151,8 @@ def bench_inference(model: CarFollowingModel, n: int = 1000, reps: int = 2000) -
         paths = [("torchscript", None)] + ([("numpy", twin)] if twin is not None else [])
         out = {}
         for name, f in paths:
-            model.numpy_forward = f
+            if hasattr(model, "numpy_forward"):
+                model.numpy_forward = f
             out[name] = model.predict_rows(x)
             t0 = time.perf_counter()
             for _ in range(reps):
@@ -164,7 +165,8 @@ def bench_inference(model: CarFollowingModel, n: int = 1000, reps: int = 2000) -
         else:
             print("  (no numpy forward for this model: the runtime uses TorchScript)")
     finally:
-        model.numpy_forward = twin
+        if hasattr(model, "numpy_forward"):
+            model.numpy_forward = twin
         torch.set_num_threads(before)
 
 

@@ -4,7 +4,8 @@ In the control loop a TorchScript call on 1,000 rows costs ~0.5 ms (its dispatch
 cache-cold after each SUMO step) and slows SUMO's next step; the same weights in numpy cost
 ~0.1 ms (measured with benchmarks/bench_runtime.py). :func:`numpy_twin` builds such a forward
 only for a module that is exactly ``kidl_train.student.StudentMLP`` with tanh activations
-(its TorchScript code compared line by line, every weight of the card's dtype), and only when
+(its TorchScript code compared line by line, every weight of the card's dtype, layers narrow
+enough for single-threaded BLAS blocks: :data:`BLAS_BLOCK_MNK`), and only when
 it agrees with the module within :data:`TWIN_RTOL`/:data:`TWIN_ATOL` on a check batch over the
 model's domain; anything else keeps TorchScript. Pure numerics, no I/O.
 """
@@ -18,6 +19,15 @@ TWIN_RTOL = 1e-6
 TWIN_ATOL = 1e-6
 """The numpy forward replaces the module only where ``|numpy - torch| <= ATOL + RTOL |torch|``
 on every row of the check batch [m/s^2] (float32: a few units in the last place)."""
+
+BLAS_BLOCK_MNK = 1 << 18
+"""Rows x inputs x outputs of one matmul at most: OpenBLAS runs products up to about this size
+on the calling thread and larger ones on its thread pool, which stalls on busy cores
+(measured with numpy's OpenBLAS 0.3.31 on the 2-core dev machine with one core busy: 4,000
+rows through the 3x16 MLP in one block took 22 ms, single-threaded blocks 0.5 ms). Larger
+batches are run in row blocks."""
+MIN_BLOCK_ROWS = 128
+"""Networks whose widest layer leaves smaller blocks than this keep TorchScript."""
 
 _ROOT_CODE = ("def forward(self, x: Tensor) -> Tensor: x_mean = self.x_mean _0 = torch.sub(x, "
               "x_mean) x_std = self.x_std z = torch.div(_0, x_std) net = self.net _1 = "
@@ -105,9 +115,12 @@ def numpy_forward(module: Any, dtype: str) -> Callable[[np.ndarray], np.ndarray]
     scale, shift = wts["a_scale"], wts["a_shift"]
     layers = wts["layers"]
     last = len(layers) - 1
+    block = BLAS_BLOCK_MNK // max(w.size for w, _ in layers)
+    if block < MIN_BLOCK_ROWS:
+        return None
     tanh, matmul = np.tanh, np.matmul
 
-    def forward(x: np.ndarray) -> np.ndarray:
+    def rows(x: np.ndarray) -> np.ndarray:
         z = (x.astype(dt) - mean) / std
         for j, (w, b) in enumerate(layers):
             z = matmul(z, w)
@@ -115,6 +128,15 @@ def numpy_forward(module: Any, dtype: str) -> Callable[[np.ndarray], np.ndarray]
             if j < last:
                 tanh(z, out=z)
         return (z[:, 0] * scale + shift).astype(np.float64)
+
+    def forward(x: np.ndarray) -> np.ndarray:
+        n = len(x)
+        if n <= block:
+            return rows(x)
+        out = np.empty(n)
+        for i in range(0, n, block):
+            out[i:i + block] = rows(x[i:i + block])
+        return out
     return forward
 
 

@@ -8,7 +8,8 @@ import pytest
 import torch
 
 from kidl_sumo.model import Domain, ModelOutputError, load_model, save_model
-from kidl_sumo.model_numpy import TWIN_ATOL, TWIN_RTOL, numpy_twin
+from kidl_sumo.model_numpy import (BLAS_BLOCK_MNK, MIN_BLOCK_ROWS, TWIN_ATOL, TWIN_RTOL,
+                                   numpy_twin)
 from kidl_train.student import StudentConfig, StudentMLP
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
@@ -42,18 +43,22 @@ def test_shipped_student_runs_numpy_forward_matching_module(name: str) -> None:
     model = load_model(MODELS / name)
     assert model.numpy_forward is not None
     for spread in (1.0, 1.5):  # the domain, and beyond it (predict_rows does not clamp)
-        x = _rows(model.domain, 3000, 7, spread)
+        x = _rows(model.domain, 5000, 7, spread)
         got, want = model.predict_rows(x), _module_output(model, x)
-        assert got.dtype == np.float64 and got.shape == (3000,)
+        assert got.dtype == np.float64 and got.shape == (5000,)
         np.testing.assert_allclose(got, want, rtol=TWIN_RTOL, atol=TWIN_ATOL)
 
 
-def test_tanh_student_of_any_width_gets_numpy_forward(tmp_path: Path) -> None:
-    model = load_model(_student(tmp_path, hidden=(64, 64)))
+def test_tanh_student_of_other_widths(tmp_path: Path) -> None:
+    model = load_model(_student(tmp_path, hidden=(32, 24)))
     assert model.numpy_forward is not None
-    x = _rows(model.domain, 2000, 2)
-    np.testing.assert_allclose(model.predict_rows(x), _module_output(model, x),
-                               rtol=TWIN_RTOL, atol=TWIN_ATOL)
+    for n in (1, 2000, 9000):  # 9,000 rows: several single-threaded BLAS blocks
+        x = _rows(model.domain, n, 2)
+        np.testing.assert_allclose(model.predict_rows(x), _module_output(model, x),
+                                   rtol=TWIN_RTOL, atol=TWIN_ATOL)
+    # 64 x 64 leaves row blocks below MIN_BLOCK_ROWS: TorchScript stays
+    assert BLAS_BLOCK_MNK // (64 * 64) < MIN_BLOCK_ROWS
+    assert load_model(_student(tmp_path, hidden=(64, 64))).numpy_forward is None
 
 
 @pytest.mark.parametrize("activation", ["softplus", "silu"])

@@ -226,9 +226,13 @@ class KidlPlugin:
     # -- public --------------------------------------------------------------------------------
     @property
     def models(self) -> dict[str, dict[str, Any]]:
-        """vType id -> {path, name, failsafe} for every KIDL vType seen so far."""
+        """vType id -> {path, name, failsafe, forward} for every KIDL vType seen so far
+        (``forward``: "numpy" where the checked numpy twin of the module runs, else
+        "torchscript")."""
         return {t: {"path": str(i.group.path) if i.group.path else None,
-                    "name": i.group.model.name, "failsafe": i.failsafe.value}
+                    "name": i.group.model.name, "failsafe": i.failsafe.value,
+                    "forward": ("numpy" if i.group.model.numpy_forward is not None
+                                else "torchscript")}
                 for t, i in self._types.items() if i is not None}
 
     def input_coverage(self) -> dict[str, dict[str, Any]]:

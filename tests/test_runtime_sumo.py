@@ -40,6 +40,7 @@ def test_idm_model_matches_sumo_builtin_idm(tmp_path, ring_edges, idm_model_path
         runs[name] = (summary, read_fcd(tmp_path / f"out_{name}"))
     assert runs["builtin"][0]["vehicles_controlled"] == 0
     assert runs["mixed"][0]["vehicles_controlled"] == 6
+    assert {m["forward"] for m in runs["mixed"][0]["models"].values()} == {"torchscript"}
     a, b = runs["builtin"][1], runs["mixed"][1]
     merged = a.merge(b, on=["time", "id"], suffixes=("_sumo", "_kidl"))
     assert len(merged) == len(a) == 12 * 3000

@@ -104,7 +104,8 @@ from kidl_sumo.runner import RunConfig, run_scenario
 s = run_scenario(RunConfig(Path(sys.argv[1]), None, end=float(sys.argv[2]), write_fcd=False,
                            plots=False, failsafe=sys.argv[3]))
 print(json.dumps({k: s[k] for k in ("status", "collisions", "teleports", "vehicles_controlled",
-                                    "min_speed", "clamped_inputs", "controlled_vehicle_steps")}))
+                                    "min_speed", "clamped_inputs", "controlled_vehicle_steps",
+                                    "models")}))
 """
 
 
@@ -136,3 +137,5 @@ def test_freeway_runs_without_a_failsafe(name: str) -> None:
     assert s["status"] == "completed" and s["collisions"] == 0 and s["teleports"] == 0
     assert s["vehicles_controlled"] > 0 and s["min_speed"] >= 0
     assert s["clamped_inputs"] <= 0.001 * s["controlled_vehicle_steps"]
+    # the shipped tanh student runs its checked numpy twin; the summary says so
+    assert {m["forward"] for m in s["models"].values()} == {"numpy"}

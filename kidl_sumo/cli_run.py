@@ -50,6 +50,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     run.add_argument("--trust-model", action="store_true",
                      help="let the model file run operators outside the tensor allowlist "
                           "(a model file is code: only for files you trust)")
+    run.add_argument("--model-in-junctions", action="store_true",
+                     help="let the model drive KIDL vehicles inside junctions too (default: "
+                          "SUMO's own model drives them across internal lanes that cross "
+                          "another, counted as junction_clearing_steps)")
     run.add_argument("--sumo-arg", action="append", default=[], metavar="ARG",
                      help="extra SUMO option, repeatable, e.g. --sumo-arg=--tripinfo-output="
                           "trips.xml (relative output paths land in the run folder)")
@@ -79,7 +83,8 @@ def _run(args: argparse.Namespace) -> int:
                     progress=not args.no_progress, write_fcd=not args.no_fcd,
                     fcd_period=args.fcd_period, fcd_format=args.fcd_format,
                     plots=not args.no_plot, gui=args.gui, kidl_vtypes=args.kidl_vtypes,
-                    trust_model=args.trust_model)
+                    trust_model=args.trust_model,
+                    junction_clearing=not args.model_in_junctions)
     check_config(cfg)
     try:
         # stdout is the summary's alone: whatever prints during the run (traci's connection

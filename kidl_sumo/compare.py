@@ -42,6 +42,7 @@ FIGURES: tuple[tuple[str, str], ...] = (
     ("teleports_yield", "  yield"),
     ("teleports_wrong_lane", "  wrong lane"),
     ("backstop_interventions", "backstop interventions (KIDL)"),
+    ("junction_clearing_steps", "KIDL vehicle-steps SUMO drove inside junctions"),
     ("mean_travel_speed", "mean speed, all vehicle-steps [m/s]"),
     ("wall_seconds", "wall time [s]"),
 )
@@ -85,6 +86,8 @@ def figures(summary: dict[str, Any]) -> dict[str, Any]:
                 "teleports_wrong_lane": tele.get("wrong_lane", 0),
                 "backstop_interventions": (kidl.get("backstop_interventions")
                                            if kidl.get("vehicle_steps") else None),
+                "junction_clearing_steps": (summary.get("junction_clearing_steps")
+                                            if kidl.get("vehicle_steps") else None),
                 "kidl_vehicle_steps": kidl.get("vehicle_steps", 0),
                 "vehicle_steps": tot.get("vehicle_steps", 0),
                 "mean_travel_speed": tot.get("mean_speed"),

@@ -58,6 +58,8 @@ ALL = "all"
 """``kidl_vtypes`` entry: every vType is KIDL."""
 NO_KIDL = "none"
 """``kidl_vtypes`` entry: no vType is KIDL (a SUMO-only baseline through the same loop)."""
+SUMO_DRIVES = -1.0
+"""setSpeed value that hands the speed to SUMO's own model until the next command."""
 RECORD_COLUMNS = ("time", "id", "raw_accel", "accel", "obstacle", "obstacle_gap",
                   "obstacle_speed", "v", "s", "dv", "backstop", "failsafe")
 """Columns of :meth:`KidlPlugin.drain_records` (KIDL vehicles only): time [s], vehicle id,
@@ -83,6 +85,7 @@ class PluginStats:
     hard_braking_steps: int = 0  # of which harder than the vType's decel (up to emergencyDecel)
     speed_capped_steps: int = 0  # commands lowered to the speed cap
     lane_change_capped_steps: int = 0  # caps lowered by SUMO's lane-change speed requests
+    junction_clearing_steps: int = 0  # vehicle-steps SUMO's own model drove inside a junction
     backstop_actions: int = 0  # vehicle-steps SUMO drove below the command (mode 24)
     sumo_safe_interventions: int = 0  # the same for sumo-safe vehicles (mode 25)
     kinematic_interventions: int = 0  # commands lowered by the kinematic failsafe
@@ -175,7 +178,7 @@ class KidlPlugin:
                  color: str | None, torch_threads: int | None = 1,
                  speed_mode: int | None = None, junction_safe_speed: bool = True,
                  lane_change_speeds: bool = True, merge_courtesy: bool = False,
-                 model_roots: Sequence[Path] = ()) -> None:
+                 model_roots: Sequence[Path] = (), junction_clearing: bool = True) -> None:
         if color is not None and color not in COLOR_MODES:
             raise UserInputError(None, f"color must be one of {COLOR_MODES}, got {color!r}")
         self.sim = sim
@@ -219,6 +222,7 @@ class KidlPlugin:
         self.merge_lanes = sim.lanes_of_edges_with(
             self.lane_end_zone | sim.merge_target_lanes() | sim.zipper_lanes())
         self._merge_sides = self._merge_side_table() if merge_courtesy else {}
+        self.clearing_lanes = sim.conflict_internal_lanes() if junction_clearing else frozenset()
         self._uniform_speed = self._network_uniform_speed()
         for vid in sim.vehicle_ids():
             self._register(vid)
@@ -433,7 +437,7 @@ class KidlPlugin:
     def _network_uniform_speed(self) -> float | None:
         """The one speed limit of every lane [m/s] when the network has no junction lanes, no
         lane-end zone and a single limit (vehicles then need no lane reads), else None."""
-        if self.junction_lanes or self.lane_end_zone:
+        if self.junction_lanes or self.lane_end_zone or self.clearing_lanes:
             return None
         speeds = self.sim.lane_speed_limits()
         return speeds[0] if len(set(speeds)) == 1 else None
@@ -444,17 +448,36 @@ class KidlPlugin:
         vids = g.vids
         v, gap, v_lead, backstop = self._read(g, b, speeds_now)
         kind = np.where(np.isnan(gap), ob.NONE, ob.LEADER).astype(np.int8)
-        cap = self._obstacles_and_caps(vids, b, v, gap, v_lead, kind)
+        cap, lanes = self._obstacles_and_caps(vids, b, v, gap, v_lead, kind)
         cmd = compute_step(g.model, v, gap, v_lead, accel_max=b["accel"],
                            decel_max=b["emergency_decel"], max_speed=cap, dt=self.dt, kinematic=b["kinematic"],
                            emergency_decel=b["emergency_decel"])
-        self._command(g, v, cmd.v_next)
+        self._command(g, v, self._junction_clearing(lanes, cmd.v_next))
         self._count(g, b, v, cap, kind, backstop, cmd)
         if self.record:
             self._record(t, g, v, gap, v_lead, kind, backstop, cmd)
         if self.color == "accel":
             for vid, a in zip(vids, cmd.raw_accel.tolist()):
                 self.sim.set_color(vid, _accel_color(a))
+
+    def _junction_clearing(self, lanes: list[str] | None, v_next: np.ndarray) -> np.ndarray:
+        """JUNCTION CLEARING: inside a junction, on an internal lane that crosses or merges with
+        another (:data:`clearing_lanes`), SUMO's own model drives (command
+        :data:`SUMO_DRIVES`): the car clears the junction as SUMO's junction model plans for
+        it, so the gap acceptance of its foes holds. Measured: with the model's slower
+        start inside the junction (kidl.pt starts at ~1.3 m/s^2 against the Krauss car's
+        2.6), a SUMO car entering on the next green ran into a KIDL left-turner still
+        crossing (scenarios/grid/grid_mix.sumocfg, seed 3). Counted as
+        ``junction_clearing_steps``."""
+        if lanes is None or not self.clearing_lanes:
+            return v_next
+        inside = [i for i, ln in enumerate(lanes) if ln in self.clearing_lanes]
+        if not inside:
+            return v_next
+        out = v_next.copy()
+        out[inside] = SUMO_DRIVES
+        self.stats.junction_clearing_steps += len(inside)
+        return out
 
     def _read(self, g: ModelGroup, b: dict[str, np.ndarray], speeds_now: dict[str, float]
               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -478,11 +501,12 @@ class KidlPlugin:
 
     def _obstacles_and_caps(self, vids: list[str], b: dict[str, np.ndarray], v: np.ndarray,
                             gap: np.ndarray, v_lead: np.ndarray, kind: np.ndarray
-                            ) -> np.ndarray:
+                            ) -> tuple[np.ndarray, list[str] | None]:
         """OBSTACLES and LIMITS: the nearest of leader, stop lines, yield points and lane ends
-        (in place), and the speed cap [m/s] of each vehicle."""
+        (in place), and the speed cap [m/s] of each vehicle; with the lanes read (None on a
+        network with one speed limit and no junction or lane end to look for)."""
         if self._uniform_speed is not None:
-            return np.minimum(self._uniform_speed * b["speed_factor"], b["max_speed"])
+            return np.minimum(self._uniform_speed * b["speed_factor"], b["max_speed"]), None
         sim = self.sim
         lanes = sim.lanes(vids)
         cap = np.minimum(self._lane_caps(vids, lanes) * b["speed_factor"], b["max_speed"])
@@ -497,7 +521,7 @@ class KidlPlugin:
         if not near:
             if (self._safe_near or merging) and self.junction_safe_speed:
                 self._switch_junction_modes(vids, lanes, merging)
-            return cap
+            return cap, lanes
         n = len(vids)
         ob_gap, ob_kind = [math.nan] * n, [ob.NONE] * n
         near_vids = [vids[i] for i in near]
@@ -534,7 +558,7 @@ class KidlPlugin:
                    np.array(ob_kind, dtype=np.int8))
         if self.junction_safe_speed:
             self._switch_junction_modes(vids, lanes, minor_now)
-        return cap
+        return cap, lanes
 
     def _merge_side_table(self) -> dict[str, tuple[bool, bool, bool]]:
         """Merge-edge lane -> (right neighbour lane must be left, left neighbour lane must be
@@ -649,7 +673,8 @@ class KidlPlugin:
     def _command(self, g: ModelGroup, v: np.ndarray, v_next: np.ndarray) -> None:
         """COMMAND: setSpeed where the command changed or SUMO's speed differs from it."""
         last = g.last_cmd
-        send = ~((v_next == last) & (v == last))
+        # SUMO_DRIVES (-1) holds in SUMO until replaced: sent once
+        send = ~((v_next == last) & ((v == last) | (v_next == SUMO_DRIVES)))
         idx = np.flatnonzero(send)
         if idx.size == len(g.vids):
             self.sim.command(g.vids, v_next)
@@ -758,7 +783,8 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
            record: bool = False, listener: bool = True, color: str | None = None,
            torch_threads: int | None = 1, speed_mode: int | None = None,
            junction_safe_speed: bool = True, lane_change_speeds: bool = True,
-           merge_courtesy: bool = False, model_roots: Sequence[str | Path] = ()) -> KidlPlugin:
+           merge_courtesy: bool = False, model_roots: Sequence[str | Path] = (),
+           junction_clearing: bool = True) -> KidlPlugin:
     """Drive the KIDL vehicles of a running simulation from now on.
 
     ``conn``: the ``libsumo`` module, the ``traci`` module or a traci ``Connection`` of a
@@ -790,7 +816,9 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
     lane that must be left into a KIDL vehicle's lane become its leader (it makes room), and
     such a car follows its target-lane leader (:meth:`KidlPlugin._merge_leaders`). Off by
     default: on scenarios/motorway (all KIDL, 600 s) it changed arrivals from 401 to 398 and
-    teleports from 0 to 1 (measured).
+    teleports from 0 to 1 (measured). ``junction_clearing``: on internal lanes that cross or
+    merge with another, SUMO's own model drives the vehicle through the junction (see
+    :meth:`KidlPlugin._junction_clearing`; counted as ``junction_clearing_steps``).
 
     Vehicles already in the network are taken over at once, and, with the listener, the
     first control step runs before this returns.
@@ -803,7 +831,8 @@ def attach(conn: Any, *, model: CarFollowingModel | str | Path | None = None,
                         junction_safe_speed=junction_safe_speed,
                         lane_change_speeds=lane_change_speeds,
                         merge_courtesy=merge_courtesy,
-                        model_roots=[Path(r) for r in model_roots])
+                        model_roots=[Path(r) for r in model_roots],
+                        junction_clearing=junction_clearing)
     if listener:
         plugin.step()
 

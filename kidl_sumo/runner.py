@@ -75,6 +75,7 @@ class RunConfig:
     comma-separated list of vType ids and vClasses."""
     trust_model: bool = False  # let a model file run operators outside the allowlist
     model_roots: tuple[Path, ...] = ()  # further folders kidl.model paths may lie in
+    junction_clearing: bool = True  # SUMO's own model drives KIDL cars across junctions
     write_steps: bool = True  # kidl_steps/ (the plugin's per-step rows)
     summary_refresh_seconds: float = 5.0  # [s wall clock]
     part_seconds: float = 5.0  # a closed FCD / kidl_steps part at least this often [s wall]
@@ -193,7 +194,8 @@ def _attach(sim, cfg: RunConfig, model):
                   failsafe=cfg.failsafe, kidl_vtypes=cfg.kidl_vtypes,
                   base_dir=Path(cfg.sumocfg).resolve().parent, trust_model=cfg.trust_model,
                   model_roots=cfg.model_roots, record=True, listener=False,
-                  color="model" if cfg.gui else None, torch_threads=cfg.torch_threads)
+                  color="model" if cfg.gui else None, torch_threads=cfg.torch_threads,
+                  junction_clearing=cfg.junction_clearing)
 
 
 class _Traffic:

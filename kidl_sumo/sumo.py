@@ -394,6 +394,13 @@ class SumoAdapter:
                     break
         return frozenset(out)
 
+    def conflict_internal_lanes(self) -> frozenset[str]:
+        """Internal lanes (inside junctions) that cross or merge with another internal lane
+        (SUMO's ``lane.getInternalFoes``): where foes meet inside a junction."""
+        lane_api = self.conn.lane
+        return frozenset(ln for ln in lane_api.getIDList()
+                         if ln.startswith(":") and lane_api.getInternalFoes(ln))
+
     def lanes_of_edges_with(self, lanes: frozenset[str]) -> frozenset[str]:
         """Every lane of the (non-internal) edges that hold one of ``lanes``."""
         lane_api, edge_api = self.conn.lane, self.conn.edge

@@ -427,3 +427,41 @@ def test_kidl_cars_make_room_for_a_car_merging_from_an_ending_lane(tmp_path):
     assert coll_on == coll_off == coll_lcs == 0 and arr_on == arr_off == arr_lcs
     assert halt_on < halt_off and halt_lcs < halt_off
     assert lcs.lane_change_capped_steps > 0
+
+
+def _crossing_run(cfg: Path, clearing: bool) -> dict:
+    sumo = _start(cfg)
+    out = {"inside": 0, "off_model": 0, "collisions": 0}
+    try:
+        plugin = kidl_sumo.attach(sumo, junction_clearing=clearing)
+        crossing = {ln for ln in sumo.lane.getIDList()
+                    if ln.startswith(":") and sumo.lane.getInternalFoes(ln)}
+        for _ in range(300):
+            sumo.simulationStep()
+            out["collisions"] += sumo.simulation.getCollidingVehiclesNumber()
+            if "car" not in sumo.vehicle.getIDList():
+                continue
+            if sumo.vehicle.getLaneID("car") in crossing:
+                out["inside"] += 1
+                v, own = sumo.vehicle.getSpeed("car"), sumo.vehicle.getSpeedWithoutTraCI("car")
+                out["off_model"] += abs(v - own) > 1e-9
+        out["clearing_steps"] = plugin.stats.junction_clearing_steps
+        plugin.detach()
+    finally:
+        sumo.close()
+    return out
+
+
+def test_sumo_drives_kidl_cars_across_a_junction(tmp_path):
+    """Inside a junction, on internal lanes that cross another, SUMO's own model drives the
+    KIDL car (so it clears the junction as SUMO's junction model plans for its foes): its
+    speed there is SUMO's own speed every step, and those steps are counted; with
+    ``junction_clearing=False`` the model keeps driving there."""
+    cfg = _yield_scenario(tmp_path, foe=True)
+    on = _crossing_run(cfg, clearing=True)
+    assert on["inside"] > 5 and on["collisions"] == 0
+    assert on["off_model"] <= 1  # the step it entered was still the model's command
+    assert on["clearing_steps"] >= on["inside"] - 1
+    off = _crossing_run(cfg, clearing=False)
+    assert off["clearing_steps"] == 0 and off["inside"] > 5
+    assert off["off_model"] > off["inside"] // 2  # the model's speeds, not SUMO's

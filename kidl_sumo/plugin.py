@@ -61,12 +61,14 @@ NO_KIDL = "none"
 SUMO_DRIVES = -1.0
 """setSpeed value that hands the speed to SUMO's own model until the next command."""
 RECORD_COLUMNS = ("time", "id", "raw_accel", "accel", "obstacle", "obstacle_gap",
-                  "obstacle_speed", "v", "s", "dv", "backstop", "failsafe")
+                  "obstacle_speed", "v", "s", "dv", "backstop", "failsafe", "sumo_drives")
 """Columns of :meth:`KidlPlugin.drain_records` (KIDL vehicles only): time [s], vehicle id,
 model output and applied acceleration [m/s^2], obstacle kind (:data:`obstacles.KINDS`), its
 net gap [m] and speed [m/s] (NaN when none), the model inputs v [m/s], s [m], dv [m/s] after
 clamping into the domain, whether SUMO's speed after the previous step was below that step's
-command (backstop/sumo-safe), whether the kinematic failsafe bound the command."""
+command (backstop/sumo-safe), whether the kinematic failsafe bound the command, whether SUMO's
+own model drove the vehicle this step (junction clearing: ``accel`` is then the model's, not
+applied)."""
 COLOR_MODES = ("model", "accel")
 """``color``: one colour per model, or the raw model acceleration (red brake, green accel)."""
 _PALETTE = ((31, 119, 180, 255), (255, 127, 14, 255), (44, 160, 44, 255), (214, 39, 40, 255),
@@ -452,15 +454,17 @@ class KidlPlugin:
         cmd = compute_step(g.model, v, gap, v_lead, accel_max=b["accel"],
                            decel_max=b["emergency_decel"], max_speed=cap, dt=self.dt, kinematic=b["kinematic"],
                            emergency_decel=b["emergency_decel"])
-        self._command(g, v, self._junction_clearing(lanes, cmd.v_next))
+        v_next, sumo_drives = self._junction_clearing(lanes, cmd.v_next)
+        self._command(g, v, v_next)
         self._count(g, b, v, cap, kind, backstop, cmd)
         if self.record:
-            self._record(t, g, v, gap, v_lead, kind, backstop, cmd)
+            self._record(t, g, v, gap, v_lead, kind, backstop, cmd, sumo_drives)
         if self.color == "accel":
             for vid, a in zip(vids, cmd.raw_accel.tolist()):
                 self.sim.set_color(vid, _accel_color(a))
 
-    def _junction_clearing(self, lanes: list[str] | None, v_next: np.ndarray) -> np.ndarray:
+    def _junction_clearing(self, lanes: list[str] | None, v_next: np.ndarray
+                           ) -> tuple[np.ndarray, np.ndarray]:
         """JUNCTION CLEARING: inside a junction, on an internal lane that crosses or merges with
         another (:data:`clearing_lanes`), SUMO's own model drives (command
         :data:`SUMO_DRIVES`): the car clears the junction as SUMO's junction model plans for
@@ -468,16 +472,18 @@ class KidlPlugin:
         start inside the junction (kidl.pt starts at ~1.3 m/s^2 against the Krauss car's
         2.6), a SUMO car entering on the next green ran into a KIDL left-turner still
         crossing (scenarios/grid/grid_mix.sumocfg, seed 3). Counted as
-        ``junction_clearing_steps``."""
+        ``junction_clearing_steps``. Returns the commands and which vehicles SUMO drives."""
+        mask = np.zeros(len(v_next), dtype=bool)
         if lanes is None or not self.clearing_lanes:
-            return v_next
+            return v_next, mask
         inside = [i for i, ln in enumerate(lanes) if ln in self.clearing_lanes]
         if not inside:
-            return v_next
+            return v_next, mask
         out = v_next.copy()
         out[inside] = SUMO_DRIVES
+        mask[inside] = True
         self.stats.junction_clearing_steps += len(inside)
-        return out
+        return out, mask
 
     def _read(self, g: ModelGroup, b: dict[str, np.ndarray], speeds_now: dict[str, float]
               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -707,7 +713,8 @@ class KidlPlugin:
             s.obstacle_steps[ob.KINDS[k]] += int(counts[k])
 
     def _record(self, t: float, g: ModelGroup, v: np.ndarray, gap: np.ndarray,
-                v_lead: np.ndarray, kind: np.ndarray, backstop: np.ndarray, cmd) -> None:
+                v_lead: np.ndarray, kind: np.ndarray, backstop: np.ndarray, cmd,
+                sumo_drives: np.ndarray) -> None:
         raw_x = _inputs(g.model, v, gap, v_lead)
         if g.inputs is not None:
             g.inputs.add(raw_x)  # before clamping: where SUMO really took the model
@@ -720,7 +727,8 @@ class KidlPlugin:
             "obstacle_gap": np.where(free, np.nan, gap),
             "obstacle_speed": np.where(free, np.nan, v_lead),
             "v": x[:, 0], "s": x[:, 1], "dv": x[:, 2], "backstop": backstop,
-            "failsafe": _kinematic_bound_mask(g, v, gap, v_lead, cmd)})
+            "failsafe": _kinematic_bound_mask(g, v, gap, v_lead, cmd),
+            "sumo_drives": sumo_drives})
 
 
 def _inputs(model: CarFollowingModel, v, gap, v_lead) -> np.ndarray:

@@ -431,14 +431,17 @@ def test_kidl_cars_make_room_for_a_car_merging_from_an_ending_lane(tmp_path):
 
 def _crossing_run(cfg: Path, clearing: bool) -> dict:
     sumo = _start(cfg)
-    out = {"inside": 0, "off_model": 0, "collisions": 0}
+    out = {"inside": 0, "off_model": 0, "collisions": 0, "recorded_sumo_drives": 0}
     try:
-        plugin = kidl_sumo.attach(sumo, junction_clearing=clearing)
+        plugin = kidl_sumo.attach(sumo, junction_clearing=clearing, record=True)
         crossing = {ln for ln in sumo.lane.getIDList()
                     if ln.startswith(":") and sumo.lane.getInternalFoes(ln)}
         for _ in range(300):
             sumo.simulationStep()
             out["collisions"] += sumo.simulation.getCollidingVehiclesNumber()
+            rec = plugin.drain_records()
+            if rec:
+                out["recorded_sumo_drives"] += int(sum(rec["sumo_drives"]))
             if "car" not in sumo.vehicle.getIDList():
                 continue
             if sumo.vehicle.getLaneID("car") in crossing:
@@ -462,6 +465,7 @@ def test_sumo_drives_kidl_cars_across_a_junction(tmp_path):
     assert on["inside"] > 5 and on["collisions"] == 0
     assert on["off_model"] <= 1  # the step it entered was still the model's command
     assert on["clearing_steps"] >= on["inside"] - 1
+    assert on["recorded_sumo_drives"] == on["clearing_steps"]  # kidl_steps' sumo_drives column
     off = _crossing_run(cfg, clearing=False)
     assert off["clearing_steps"] == 0 and off["inside"] > 5
     assert off["off_model"] > off["inside"] // 2  # the model's speeds, not SUMO's

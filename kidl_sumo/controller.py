@@ -65,27 +65,6 @@ def model_inputs(model: CarFollowingModel, v: np.ndarray, gap: np.ndarray,
     return np.column_stack([v, s, dv])
 
 
-def clamped_inputs(model: CarFollowingModel, v: np.ndarray, gap: np.ndarray,
-                   v_leader: np.ndarray) -> tuple[np.ndarray, int]:
-    """``model.domain.clamp(model_inputs(...))`` in fewer array passes (the same values):
-    rows ``[v, s, dv]`` clamped into the domain, and how many rows were changed (NaN counts
-    as changed)."""
-    s_free, dv_free = model.free_road_input()
-    has_leader = ~np.isnan(gap)
-    s = np.where(has_leader, gap, s_free)
-    dv = np.where(has_leader, v - np.nan_to_num(v_leader), dv_free)
-    dom = model.domain
-    x = np.empty((len(v), 3))
-    inside = np.ones(len(v), dtype=bool)
-    for j, (col, (lo, hi)) in enumerate(((v, dom.v), (s, dom.s), (dv, dom.dv))):
-        out = x[:, j]
-        np.maximum(col, lo, out=out)  # not np.clip: its fast path keeps -0.0 where the
-        np.minimum(out, hi, out=out)  # domain.clamp this replaces gives +0.0
-        inside &= col >= lo
-        inside &= col <= hi
-    return x, len(v) - int(np.count_nonzero(inside))
-
-
 def apply_lane_ends(gap: np.ndarray, v_leader: np.ndarray, lane_end: np.ndarray,
                     sight: float) -> int:
     """Treat a lane end the vehicle must leave as a standing leader (in place).
@@ -126,7 +105,7 @@ def compute_step(model: CarFollowingModel, v: np.ndarray, gap: np.ndarray,
     may reach ``emergency_decel`` [m/s^2] instead of ``decel_max``. :attr:`StepCommand.
     interventions` counts the vehicles where it did.
     """
-    x, clamped = clamped_inputs(model, v, gap, v_leader)
+    x, clamped = model.domain.clamp(model_inputs(model, v, gap, v_leader))
     raw = model.predict_rows(x)
     accel = np.clip(raw, -decel_max, accel_max)
     interventions = 0

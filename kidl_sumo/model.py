@@ -142,10 +142,19 @@ class Domain:
         return np.array([self.v[1], self.s[1], self.dv[1]])
 
     def clamp(self, x: np.ndarray) -> tuple[np.ndarray, int]:
-        """Clamp rows ``[v, s, dv]`` into the domain; returns (clamped copy, rows changed)."""
-        clamped = np.clip(x, self.lower, self.upper)
-        changed = int(np.count_nonzero(np.any(clamped != x, axis=1)))
-        return clamped, changed
+        """Clamp rows ``[v, s, dv]`` into the domain; returns (clamped copy, rows changed; a
+        NaN counts as changed). Column by column (fewer array passes than a clip of the
+        whole array and a comparison with it, on the runtime's path every step)."""
+        x = np.asarray(x, dtype=float)
+        out = np.empty(x.shape)
+        inside = np.ones(x.shape[0], dtype=bool)
+        for j, (lo, hi) in enumerate((self.v, self.s, self.dv)):
+            col, dst = x[:, j], out[:, j]
+            np.maximum(col, lo, out=dst)  # maximum/minimum, not np.clip: its fast path
+            np.minimum(dst, hi, out=dst)  # keeps -0.0 where a bound is +0.0
+            inside &= col >= lo
+            inside &= col <= hi
+        return out, x.shape[0] - int(np.count_nonzero(inside))
 
     def grid(self, n: int) -> np.ndarray:
         """A dense ``n^3 x 3`` grid over the domain (rows ``[v, s, dv]``)."""
